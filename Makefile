@@ -1,0 +1,64 @@
+# dm - direct manipulation of B-spline and NURBS curves.
+#
+# Every src/dm*.c is a tool (bin/dmNAME); every other src/*.c belongs to
+# the internal library build/libdm.a.  tests/unit/test_*.c are C unit tests,
+# tests/*.bats the tool tests.  New modules and tools need no edit here.
+
+CC	= cc
+CFLAGS	= -std=c11 -O2 -Wall -Wextra -Wpedantic
+CPPFLAGS = -D_POSIX_C_SOURCE=200809L -iquote src
+LDLIBS	= -lm
+PREFIX	= /usr/local
+MANDIR	= $(PREFIX)/share/man
+B	= build
+BIN	= bin
+
+TOOLSRC	= $(wildcard src/dm*.c)
+LIBSRC	= $(filter-out $(TOOLSRC), $(wildcard src/*.c))
+TOOLS	= $(patsubst src/%.c, $(BIN)/%, $(TOOLSRC))
+LIBOBJ	= $(patsubst src/%.c, $(B)/%.o, $(LIBSRC))
+LIB	= $(B)/libdm.a
+UNITSRC	= $(wildcard tests/unit/test_*.c)
+UNITS	= $(patsubst tests/unit/%.c, $(B)/%, $(UNITSRC))
+HDR	= $(wildcard src/*.h) $(wildcard tests/unit/*.h)
+
+all: $(TOOLS)
+
+$(B)/%.o: src/%.c $(HDR)
+	@mkdir -p $(B)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<
+
+$(LIB): $(LIBOBJ)
+	rm -f $@
+	ar rcs $@ $(LIBOBJ)
+
+$(BIN)/%: $(B)/%.o $(LIB)
+	@mkdir -p $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS)
+
+$(B)/test_%: tests/unit/test_%.c $(LIB) $(HDR)
+	$(CC) $(CPPFLAGS) -iquote tests/unit $(CFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS)
+
+# The test suite: C unit tests, then the bats tests of the tools.
+check: all $(UNITS)
+	@sh tests/run-units $(UNITS)
+	@sh tests/need-bats
+	BIN=$(CURDIR)/$(BIN) bats tests
+
+install: all
+	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man5
+	cp $(TOOLS) $(DESTDIR)$(PREFIX)/bin/
+	cp man/*.1 $(DESTDIR)$(MANDIR)/man1/
+	cp man/*.5 $(DESTDIR)$(MANDIR)/man5/
+
+lint:
+	mandoc -Tlint -W warning man/*
+
+bench: all
+	@sh bench/run
+
+clean:
+	rm -rf build build-* bin out
+
+.PHONY: all check install lint bench clean
+.SECONDARY: $(LIBOBJ)

@@ -1,0 +1,164 @@
+/*
+ * basis.c - knot vectors and B-spline basis functions (The NURBS Book,
+ * A2.1 FindSpan, A2.2 BasisFuns, A2.3 DersBasisFuns).
+ */
+#include "basis.h"
+#include "dmlimits.h"
+
+int
+knots_check(int n, int p, const double *U, struct dm_err *e,
+    const char *file, long line)
+{
+	int m = n + p, i, j;
+
+	for (i = 0; i < m; i++) {
+		if (U[i + 1] < U[i])
+			return dm_errf(e, file, line,
+			    "knots decrease: knot %d is %.17g, knot %d is %.17g",
+			    i, U[i], i + 1, U[i + 1]);
+	}
+	if (!(U[p] < U[n]))
+		return dm_errf(e, file, line,
+		    "empty domain: knots %d and %d are both %.17g", p, n, U[p]);
+	for (i = 0; i <= m; i = j) {
+		int mult, interior;
+
+		for (j = i; j <= m && U[j] == U[i]; j++)
+			;
+		mult = j - i;
+		/* a run reaching into the domain's inside is interior */
+		interior = U[i] > U[p] && U[i] < U[n];
+		if (interior && mult > p)
+			return dm_errf(e, file, line,
+			    "interior knot %.17g has multiplicity %d, above the degree %d",
+			    U[i], mult, p);
+		if (mult > p + 1)
+			return dm_errf(e, file, line,
+			    "knot %.17g has multiplicity %d, above degree + 1 = %d",
+			    U[i], mult, p + 1);
+	}
+	return 0;
+}
+
+void
+knots_clamped_uniform(int n, int p, double *U)
+{
+	int i, spans = n - p;
+
+	for (i = 0; i <= p; i++) {
+		U[i] = 0.0;
+		U[n + i] = 1.0;
+	}
+	for (i = 1; i < spans; i++)
+		U[p + i] = (double)i / spans;
+}
+
+int
+find_span(int n, int p, double u, const double *U)
+{
+	int lo = p, hi = n, mid;
+
+	/* The ends: the first and the last non-empty span of the domain. */
+	if (u >= U[n]) {
+		for (mid = n - 1; mid > p && !(U[mid] < U[mid + 1]); mid--)
+			;
+		return mid;
+	}
+	if (u <= U[p]) {
+		for (mid = p; mid < n - 1 && !(U[mid] < U[mid + 1]); mid++)
+			;
+		return mid;
+	}
+	/* Binary search for U[lo] <= u < U[hi] with hi = lo + 1 (A2.1). */
+	while (hi - lo > 1) {
+		mid = lo + (hi - lo) / 2;
+		if (u < U[mid])
+			hi = mid;
+		else
+			lo = mid;
+	}
+	return lo;
+}
+
+void
+basis_funs(int s, double u, int p, const double *U, double *N)
+{
+	double left[DM_MAXDEG + 1], right[DM_MAXDEG + 1], saved, temp;
+	int j, r;
+
+	N[0] = 1.0;
+	for (j = 1; j <= p; j++) {
+		left[j] = u - U[s + 1 - j];
+		right[j] = U[s + j] - u;
+		saved = 0.0;
+		for (r = 0; r < j; r++) {
+			temp = N[r] / (right[r + 1] + left[j - r]);
+			N[r] = saved + right[r + 1] * temp;
+			saved = left[j - r] * temp;
+		}
+		N[j] = saved;
+	}
+}
+
+void
+basis_ders(int s, double u, int p, int nd, const double *U, double *ders)
+{
+	double ndu[DM_MAXDEG + 1][DM_MAXDEG + 1], a[2][DM_MAXDEG + 1];
+	double left[DM_MAXDEG + 1], right[DM_MAXDEG + 1], saved, temp, d;
+	int j, r, k, s1, s2, rk, pk, j1, j2, kmax = nd < p ? nd : p;
+
+	/* ndu: the basis functions (upper triangle) and knot differences. */
+	ndu[0][0] = 1.0;
+	for (j = 1; j <= p; j++) {
+		left[j] = u - U[s + 1 - j];
+		right[j] = U[s + j] - u;
+		saved = 0.0;
+		for (r = 0; r < j; r++) {
+			ndu[j][r] = right[r + 1] + left[j - r];
+			temp = ndu[r][j - 1] / ndu[j][r];
+			ndu[r][j] = saved + right[r + 1] * temp;
+			saved = left[j - r] * temp;
+		}
+		ndu[j][j] = saved;
+	}
+	for (j = 0; j <= p; j++)
+		ders[j] = ndu[j][p];
+	for (r = 0; r <= p; r++) {
+		s1 = 0;
+		s2 = 1;
+		a[0][0] = 1.0;
+		for (k = 1; k <= kmax; k++) {
+			d = 0.0;
+			rk = r - k;
+			pk = p - k;
+			if (r >= k) {
+				a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
+				d = a[s2][0] * ndu[rk][pk];
+			}
+			j1 = rk >= -1 ? 1 : -rk;
+			j2 = r - 1 <= pk ? k - 1 : p - r;
+			for (j = j1; j <= j2; j++) {
+				a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
+				d += a[s2][j] * ndu[rk + j][pk];
+			}
+			if (r <= pk) {
+				a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
+				d += a[s2][k] * ndu[r][pk];
+			}
+			ders[k * (p + 1) + r] = d;
+			j = s1;
+			s1 = s2;
+			s2 = j;
+		}
+	}
+	/* Multiply by p!/(p-k)! (eq. 2.10), kept in a double: 24! overflows int. */
+	d = p;
+	for (k = 1; k <= kmax; k++) {
+		for (j = 0; j <= p; j++)
+			ders[k * (p + 1) + j] *= d;
+		d *= p - k;
+	}
+	for (k = kmax + 1; k <= nd; k++)
+		for (j = 0; j <= p; j++)
+			ders[k * (p + 1) + j] = 0.0;
+}

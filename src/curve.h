@@ -1,0 +1,60 @@
+/*
+ * curve.h - B-spline and NURBS curves and their evaluation.
+ */
+#ifndef DM_CURVE_H
+#define DM_CURVE_H
+
+#include <stddef.h>
+
+#include "err.h"
+
+/*
+ * A curve C(t) = sum N_i,p(t) w_i P_i / sum N_i,p(t) w_i.  Control points
+ * are kept Cartesian, as the format writes them, so that reading and
+ * writing gives back the same doubles: P[4*i .. 4*i+3] = x, y, z, w, with
+ * w = 1 for a non-rational curve.
+ */
+struct dm_curve {
+	char *name;		/* NULL when the curve has none */
+	int p;			/* degree */
+	int n;			/* number of control points */
+	double *U;		/* n + p + 1 knots */
+	double *P;		/* 4 * n numbers */
+	int rational;		/* cp records had a weight */
+	int explicit_knots;	/* knots were given (else clamped uniform) */
+	long line;		/* line of the "curve" record, 0 if made */
+	const char *file;	/* file the curve was read from */
+};
+
+/* Allocate a curve of n points, degree p (knots and points uninitialised). */
+int curve_alloc(struct dm_curve *c, int n, int p, struct dm_err *e);
+void curve_free(struct dm_curve *c);
+/* Deep copy. */
+int curve_copy(struct dm_curve *dst, const struct dm_curve *src, struct dm_err *e);
+
+/* The domain [U[p], U[n]]. */
+double curve_tmin(const struct dm_curve *c);
+double curve_tmax(const struct dm_curve *c);
+
+/* C(t); t outside the domain is clamped to it. */
+void curve_point(const struct dm_curve *c, double t, double out[3]);
+
+/*
+ * C and its derivatives up to order d (d <= DM_MAXDEG): out[3*k .. 3*k+2]
+ * is the k-th derivative.  A3.2 for non-rational, A4.2 for rational curves.
+ * No allocation.
+ */
+void curve_derivs(const struct dm_curve *c, double t, int d, double *out);
+
+/* The weight function w(t) = sum N_i(t) w_i (1 for a non-rational curve). */
+double curve_weight(const struct dm_curve *c, double t);
+
+/*
+ * Point inversion: the parameter of the curve point closest to x, by a
+ * global coarse search over every knot span and then safeguarded Newton
+ * iteration (NURBS Book sec. 6.1) bracketed in the best sample's
+ * neighbourhood.  *dist gets the distance (may be NULL).
+ */
+double curve_invert(const struct dm_curve *c, const double x[3], double *dist);
+
+#endif

@@ -1,0 +1,161 @@
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "num.h"
+#include "out.h"
+
+#define OUT_BUFSIZE (1 << 16)
+
+/* write(2) all of s, retrying short writes; the first failure sticks. */
+static void
+write_all(struct dm_out *o, const char *s, size_t n)
+{
+	size_t done = 0;
+	ssize_t w;
+
+	while (done < n && !o->failed) {
+		w = write(o->fd, s + done, n - done);
+		if (w < 0) {
+			if (errno == EINTR)
+				continue;
+			o->failed = 1;
+			o->err_no = errno;
+		} else
+			done += (size_t)w;
+	}
+}
+
+static void
+out_flush(struct dm_out *o)
+{
+	write_all(o, o->buf, o->len);
+	o->len = 0;
+}
+
+int
+out_open(struct dm_out *o, const char *path, struct dm_err *e)
+{
+	memset(o, 0, sizeof *o);
+	o->cap = OUT_BUFSIZE;
+	if ((o->buf = malloc(o->cap)) == NULL)
+		return dm_errf(e, path ? path : "<stdout>", 0, "out of memory");
+	if (path == NULL || strcmp(path, "-") == 0) {
+		o->fd = STDOUT_FILENO;
+		return 0;
+	}
+	if ((o->path = strdup(path)) == NULL ||
+	    (o->tmp = malloc(strlen(path) + 16)) == NULL)
+		goto nomem;
+	sprintf(o->tmp, "%s.tmpXXXXXX", path);
+	if ((o->fd = mkstemp(o->tmp)) < 0) {
+		int saved = errno;
+		dm_errf(e, path, 0, "cannot create temporary file: %s",
+		    strerror(saved));
+		free(o->tmp);
+		o->tmp = NULL;
+		free(o->path);
+		free(o->buf);
+		return -1;
+	}
+	/* mkstemp makes 0600; a replaced file gets the usual 0666 & ~umask */
+	{
+		mode_t um = umask(0);
+		umask(um);
+		fchmod(o->fd, 0666 & ~um);
+	}
+	return 0;
+nomem:
+	free(o->path);
+	free(o->buf);
+	return dm_errf(e, path, 0, "out of memory");
+}
+
+int
+out_close(struct dm_out *o, int commit, struct dm_err *e)
+{
+	const char *name = o->path ? o->path : "<stdout>";
+	int rc = 0;
+
+	if (commit)
+		out_flush(o);
+	if (o->tmp) {
+		if (close(o->fd) < 0 && !o->failed) {
+			o->failed = 1;
+			o->err_no = errno;
+		}
+		if (commit && !o->failed && rename(o->tmp, o->path) < 0) {
+			o->failed = 1;
+			o->err_no = errno;
+		}
+		if (!commit || o->failed)
+			unlink(o->tmp);
+	}
+	if (commit && o->failed)
+		rc = dm_errf(e, name, 0, "write error: %s", strerror(o->err_no));
+	free(o->buf);
+	free(o->tmp);
+	free(o->path);
+	memset(o, 0, sizeof *o);
+	return rc;
+}
+
+void
+out_bytes(struct dm_out *o, const char *s, size_t n)
+{
+	if (o->len + n > o->cap) {
+		out_flush(o);
+		if (n > o->cap) {
+			write_all(o, s, n);
+			return;
+		}
+	}
+	memcpy(o->buf + o->len, s, n);
+	o->len += n;
+}
+
+void
+out_str(struct dm_out *o, const char *s)
+{
+	out_bytes(o, s, strlen(s));
+}
+
+void
+out_char(struct dm_out *o, int c)
+{
+	if (o->len == o->cap)
+		out_flush(o);
+	o->buf[o->len++] = (char)c;
+}
+
+void
+out_num(struct dm_out *o, double x)
+{
+	if (o->cap - o->len < NUM_MAXLEN + 1)
+		out_flush(o);
+	o->len += (size_t)num_format(o->buf + o->len, x);
+}
+
+void
+out_long(struct dm_out *o, long v)
+{
+	char tmp[24];
+	int n = snprintf(tmp, sizeof tmp, "%ld", v);
+
+	out_bytes(o, tmp, (size_t)n);
+}
+
+void
+out_nums(struct dm_out *o, const double *x, int n)
+{
+	int i;
+
+	for (i = 0; i < n; i++) {
+		if (i)
+			out_char(o, ' ');
+		out_num(o, x[i]);
+	}
+}

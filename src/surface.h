@@ -1,0 +1,42 @@
+/*
+ * surface.h - tensor-product B-spline and NURBS surfaces.
+ */
+#ifndef DM_SURFACE_H
+#define DM_SURFACE_H
+
+#include "err.h"
+
+/*
+ * S(u,v) over a net of nu x nv control points, v index fastest, as the
+ * format stores them: P[4 * (i * nv + j) + 0..3] = x, y, z, w of P(i,j).
+ */
+struct dm_surface {
+	char *name;
+	int p, q;		/* degrees in u and v */
+	int nu, nv;
+	double *U, *V;		/* nu + p + 1 and nv + q + 1 knots */
+	double *P;		/* 4 * nu * nv */
+	int rational;
+	int explicit_uknots, explicit_vknots;
+	long line;
+	const char *file;
+};
+
+int surface_alloc(struct dm_surface *s, int nu, int nv, int p, int q, struct dm_err *e);
+void surface_free(struct dm_surface *s);
+
+double surface_umin(const struct dm_surface *s);
+double surface_umax(const struct dm_surface *s);
+double surface_vmin(const struct dm_surface *s);
+double surface_vmax(const struct dm_surface *s);
+
+void surface_point(const struct dm_surface *s, double u, double v, double out[3]);
+
+/*
+ * Partial derivatives up to total order d: out[3 * idx(k,l) ..] is
+ * d^(k+l) S / du^k dv^l, with idx(k,l) = (k+l)(k+l+1)/2 + l, that is
+ * S, Su, Sv, Suu, Suv, Svv, Suuu, ...  (A3.6 and A4.4).  d <= DM_MAXDEG.
+ */
+void surface_derivs(const struct dm_surface *s, double u, double v, int d, double *out);
+
+#endif
