@@ -54,11 +54,28 @@ install: all
 lint:
 	mandoc -Tlint -W warning man/*
 
+# Benchmarks (never timed tests): tests/bench/*.sh, figures on stdout.
 bench: all
-	@sh bench/run
+	@sh tests/bench/run
+
+# The long version of the unit tests (10^7 numbers for the number I/O).
+check-full: all $(UNITS)
+	@DM_FULL=1 sh tests/run-units $(UNITS)
+
+# The README's first command: the paper's Example 4, the pot, into out/.
+demo: all
+	@sh data/demo.sh
+
+# Tests against real third-party readers (ezdxf, rsvg-convert).
+interop: all
+	@sh tests/interop/run
+
+# The paper's figures, as SVG, from data/.
+figures: all
+	@sh data/figures.sh
 
 clean:
 	rm -rf build build-* bin out
 
-.PHONY: all check install lint bench clean
+.PHONY: all check check-full install lint bench demo interop figures clean
 .SECONDARY: $(LIBOBJ)
