@@ -1,0 +1,178 @@
+/*
+ * curve.c - B-spline and NURBS curve evaluation (The NURBS Book A3.1,
+ * A3.2 CurveDerivsAlg1, A4.1, A4.2 RatCurveDerivs).
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "basis.h"
+#include "curve.h"
+#include "dmlimits.h"
+
+int
+curve_alloc(struct dm_curve *c, int n, int p, struct dm_err *e)
+{
+	memset(c, 0, sizeof *c);
+	if (n < 1 || p < 1 || p > DM_MAXDEG || n > DM_MAXCP)
+		return dm_errf(e, NULL, 0, "curve size out of range");
+	c->n = n;
+	c->p = p;
+	c->U = malloc(sizeof(double) * (size_t)(n + p + 1));
+	c->P = malloc(sizeof(double) * 4 * (size_t)n);
+	if (c->U == NULL || c->P == NULL) {
+		curve_free(c);
+		return dm_errf(e, NULL, 0, "out of memory for a curve of %d control points", n);
+	}
+	return 0;
+}
+
+void
+curve_free(struct dm_curve *c)
+{
+	free(c->name);
+	free(c->U);
+	free(c->P);
+	memset(c, 0, sizeof *c);
+}
+
+int
+curve_copy(struct dm_curve *dst, const struct dm_curve *src, struct dm_err *e)
+{
+	if (curve_alloc(dst, src->n, src->p, e) < 0)
+		return -1;
+	if (src->name && (dst->name = strdup(src->name)) == NULL) {
+		curve_free(dst);
+		return dm_errf(e, NULL, 0, "out of memory");
+	}
+	memcpy(dst->U, src->U, sizeof(double) * (size_t)(src->n + src->p + 1));
+	memcpy(dst->P, src->P, sizeof(double) * 4 * (size_t)src->n);
+	dst->rational = src->rational;
+	dst->explicit_knots = src->explicit_knots;
+	dst->line = src->line;
+	dst->file = src->file;
+	return 0;
+}
+
+double
+curve_tmin(const struct dm_curve *c)
+{
+	return c->U[c->p];
+}
+
+double
+curve_tmax(const struct dm_curve *c)
+{
+	return c->U[c->n];
+}
+
+static double
+clamp_domain(const struct dm_curve *c, double t)
+{
+	if (t < c->U[c->p])
+		return c->U[c->p];
+	if (t > c->U[c->n])
+		return c->U[c->n];
+	return t;
+}
+
+void
+curve_point(const struct dm_curve *c, double t, double out[3])
+{
+	double N[DM_MAXDEG + 1], h[4] = { 0, 0, 0, 0 };
+	const double *P;
+	int s, j, p = c->p;
+
+	t = clamp_domain(c, t);
+	s = find_span(c->n, p, t, c->U);
+	basis_funs(s, t, p, c->U, N);
+	P = c->P + 4 * (s - p);
+	/* A3.1, or A4.1 in homogeneous coordinates (w x, w y, w z, w). */
+	for (j = 0; j <= p; j++, P += 4) {
+		double nw = N[j] * P[3];
+		h[0] += nw * P[0];
+		h[1] += nw * P[1];
+		h[2] += nw * P[2];
+		h[3] += nw;
+	}
+	if (c->rational) {
+		out[0] = h[0] / h[3];
+		out[1] = h[1] / h[3];
+		out[2] = h[2] / h[3];
+	} else {
+		out[0] = h[0];
+		out[1] = h[1];
+		out[2] = h[2];
+	}
+}
+
+double
+curve_weight(const struct dm_curve *c, double t)
+{
+	double N[DM_MAXDEG + 1], w = 0;
+	int s, j, p = c->p;
+
+	if (!c->rational)
+		return 1.0;
+	t = clamp_domain(c, t);
+	s = find_span(c->n, p, t, c->U);
+	basis_funs(s, t, p, c->U, N);
+	for (j = 0; j <= p; j++)
+		w += N[j] * c->P[4 * (s - p + j) + 3];
+	return w;
+}
+
+/* Binomial coefficient, exact in a double for k <= n <= DM_MAXDEG. */
+static double
+binomial(int n, int k)
+{
+	double b = 1;
+	int i;
+
+	for (i = 1; i <= k; i++)
+		b = b * (n - k + i) / i;
+	return b;
+}
+
+void
+curve_derivs(const struct dm_curve *c, double t, int d, double *out)
+{
+	double ders[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)];
+	double A[(DM_MAXDEG + 1) * 4];	/* homogeneous derivatives (A4.2's Aders, wders) */
+	const double *P;
+	int s, j, k, i, p = c->p;
+
+	t = clamp_domain(c, t);
+	s = find_span(c->n, p, t, c->U);
+	basis_ders(s, t, p, d, c->U, ders);
+	/* A3.2: C^(k)(t) = sum_j N^(k)_{s-p+j}(t) P_{s-p+j}, in 4D when rational */
+	for (k = 0; k <= d; k++) {
+		double *a = A + 4 * k;
+		a[0] = a[1] = a[2] = a[3] = 0;
+		P = c->P + 4 * (s - p);
+		for (j = 0; j <= p; j++, P += 4) {
+			double nw = ders[k * (p + 1) + j] * P[3];
+			a[0] += nw * P[0];
+			a[1] += nw * P[1];
+			a[2] += nw * P[2];
+			a[3] += nw;
+		}
+	}
+	if (!c->rational) {
+		for (k = 0; k <= d; k++)
+			memcpy(out + 3 * k, A + 4 * k, 3 * sizeof(double));
+		return;
+	}
+	/* A4.2 (eq. 4.8): C^(k) = (A^(k) - sum_{i=1..k} binom(k,i) w^(i) C^(k-i)) / w */
+	for (k = 0; k <= d; k++) {
+		double v[3];
+		for (j = 0; j < 3; j++)
+			v[j] = A[4 * k + j];
+		for (i = 1; i <= k; i++) {
+			double bw = binomial(k, i) * A[4 * i + 3];
+			for (j = 0; j < 3; j++)
+				v[j] -= bw * out[3 * (k - i) + j];
+		}
+		for (j = 0; j < 3; j++)
+			out[3 * k + j] = v[j] / A[3];
+	}
+}
