@@ -47,7 +47,6 @@ curve_copy(struct dm_curve *dst, const struct dm_curve *src, struct dm_err *e)
 	memcpy(dst->U, src->U, sizeof(double) * (size_t)(src->n + src->p + 1));
 	memcpy(dst->P, src->P, sizeof(double) * 4 * (size_t)src->n);
 	dst->rational = src->rational;
-	dst->explicit_knots = src->explicit_knots;
 	dst->line = src->line;
 	dst->file = src->file;
 	return 0;

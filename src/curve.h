@@ -21,7 +21,6 @@ struct dm_curve {
 	double *U;		/* n + p + 1 knots */
 	double *P;		/* 4 * n numbers */
 	int rational;		/* cp records had a weight */
-	int explicit_knots;	/* knots were given (else clamped uniform) */
 	long line;		/* line of the "curve" record, 0 if made */
 	const char *file;	/* file the curve was read from */
 };

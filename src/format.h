@@ -89,8 +89,10 @@ void dm_write_stiffness(struct dm_out *o, const struct dm_stiffness *k);
 /*
  * Parse a plain-columns parameter file (dmeval -f): one number per line,
  * or two ("U V") when dim is 2; '#' comments and blank lines allowed.
- * *vals gets dim * *count numbers (malloc'd).
+ * *vals gets dim * *count numbers and *linenos the line of each (both
+ * malloc'd), so a caller can name the line of a parameter it rejects.
  */
-int dm_read_params(const char *path, int dim, double **vals, long *count, struct dm_err *e);
+int dm_read_params(const char *path, int dim, double **vals, long **linenos,
+    long *count, struct dm_err *e);
 
 #endif

@@ -17,7 +17,6 @@ struct dm_surface {
 	double *U, *V;		/* nu + p + 1 and nv + q + 1 knots */
 	double *P;		/* 4 * nu * nv */
 	int rational;
-	int explicit_uknots, explicit_vknots;
 	long line;
 	const char *file;
 };

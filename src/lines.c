@@ -1,0 +1,135 @@
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lines.h"
+
+#define LINES_BLOCK (1 << 16)
+
+int
+lines_open(struct lines *l, FILE *f, const char *name, struct dm_err *e)
+{
+	memset(l, 0, sizeof *l);
+	l->f = f;
+	l->name = name;
+	/* room for one block beyond a maximal partial line */
+	l->cap = LINES_BLOCK + DM_MAXLINE + 1;
+	if ((l->buf = malloc(l->cap)) == NULL)
+		return dm_errf(e, name, 0, "out of memory");
+	return 0;
+}
+
+void
+lines_close(struct lines *l)
+{
+	free(l->buf);
+	l->buf = NULL;
+}
+
+/* Read another block behind the unread bytes; 0 at end of input. */
+static int
+fill(struct lines *l, struct dm_err *e)
+{
+	size_t n;
+
+	if (l->eof)
+		return 0;
+	if (l->start > 0) {
+		memmove(l->buf, l->buf + l->start, l->end - l->start);
+		l->end -= l->start;
+		l->start = 0;
+	}
+	n = fread(l->buf + l->end, 1, l->cap - l->end - 1, l->f);
+	if (n == 0) {
+		if (ferror(l->f))
+			return dm_errf(e, l->name, l->lineno + 1, "read error: %s",
+			    strerror(errno));
+		l->eof = 1;
+		return 0;
+	}
+	l->end += n;
+	return 1;
+}
+
+/* Split the line s (NUL-terminated, no LF) into tokens; drop a comment. */
+static void
+tokenize(struct lines *l, char *s)
+{
+	l->ntok = 0;
+	for (;;) {
+		while (*s == ' ' || *s == '\t')
+			s++;
+		if (*s == '\0' || *s == '#')
+			break;
+		l->tok[l->ntok] = s;
+		while (*s != '\0' && *s != ' ' && *s != '\t' && *s != '#')
+			s++;
+		l->toklen[l->ntok] = (size_t)(s - l->tok[l->ntok]);
+		l->ntok++;
+		if (*s == '#') {
+			*s = '\0';
+			break;
+		}
+		if (*s == '\0')
+			break;
+		*s++ = '\0';
+	}
+}
+
+int
+lines_next(struct lines *l, struct dm_err *e)
+{
+	char *line, *nl;
+	size_t len;
+	int r;
+
+	do {
+		for (;;) {
+			nl = memchr(l->buf + l->start, '\n', l->end - l->start);
+			if (nl != NULL || l->end - l->start >= DM_MAXLINE)
+				break;
+			if ((r = fill(l, e)) < 0)
+				return -1;
+			if (r == 0)
+				break;
+		}
+		line = l->buf + l->start;
+		if (nl == NULL) {
+			if (l->end - l->start >= DM_MAXLINE)
+				return dm_errf(e, l->name, l->lineno + 1,
+				    "line longer than %d bytes", DM_MAXLINE);
+			if (l->end == l->start)
+				return 0;
+			/* a last line without LF */
+			nl = l->buf + l->end;
+		}
+		len = (size_t)(nl - line);
+		if (len + 1 > DM_MAXLINE)
+			return dm_errf(e, l->name, l->lineno + 1,
+			    "line longer than %d bytes", DM_MAXLINE);
+		l->start += len + (nl < l->buf + l->end);
+		l->lineno++;
+		if (memchr(line, '\0', len) != NULL)
+			return dm_errf(e, l->name, l->lineno, "NUL byte in line");
+		if (len > 0 && line[len - 1] == '\r')
+			len--;
+		line[len] = '\0';
+		tokenize(l, line);
+	} while (l->ntok == 0);
+	return 1;
+}
+
+const char *
+lines_quote(const char *s, char *buf, size_t size)
+{
+	size_t i;
+
+	for (i = 0; s[i] != '\0' && i + 4 < size && i < 40; i++)
+		buf[i] = (s[i] > ' ' && s[i] < 127) ? s[i] : '?';
+	if (s[i] != '\0' && i + 4 <= size) {
+		memcpy(buf + i, "...", 3);
+		i += 3;
+	}
+	buf[i] = '\0';
+	return buf;
+}

@@ -1,0 +1,44 @@
+/*
+ * lines.h - splitting an input stream into lines and tokens.
+ *
+ * Input is read in large blocks and each line is split in place (no copy,
+ * no allocation per line).  The lexical rules are those of dm(5): '#'
+ * starts a comment, tokens are separated by spaces or tabs, a CR before
+ * the LF is dropped, lines are at most DM_MAXLINE bytes and hold no NUL.
+ */
+#ifndef DM_LINES_H
+#define DM_LINES_H
+
+#include <stdio.h>
+
+#include "dmlimits.h"
+#include "err.h"
+
+#define LINES_MAXTOK (DM_MAXLINE / 2 + 1)
+
+struct lines {
+	FILE *f;
+	const char *name;
+	char *buf;
+	size_t cap, start, end;	/* unread bytes are buf[start..end) */
+	int eof;
+	long lineno;		/* number of the line last returned */
+	char *tok[LINES_MAXTOK];	/* tokens of that line, NUL-terminated */
+	size_t toklen[LINES_MAXTOK];
+	int ntok;
+};
+
+int lines_open(struct lines *l, FILE *f, const char *name, struct dm_err *e);
+void lines_close(struct lines *l);
+
+/*
+ * Advance to the next line that has a token.  Returns 1 with l->tok and
+ * l->ntok set, 0 at the end of the input, -1 on an error (over-long line,
+ * NUL byte, read error).
+ */
+int lines_next(struct lines *l, struct dm_err *e);
+
+/* Copy s for a diagnostic: at most 40 bytes, non-printable bytes as '?'. */
+const char *lines_quote(const char *s, char *buf, size_t size);
+
+#endif
