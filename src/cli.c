@@ -57,6 +57,13 @@ cli_usage(const char *usage, const char *fmt, ...)
 	exit(EXIT_USAGE);
 }
 
+void
+cli_help(const char *usage)
+{
+	printf("usage: %s\n", usage);
+	exit(fflush(stdout) == 0 ? 0 : EXIT_BADINPUT);
+}
+
 int
 cli_double(const char *s, double *x)
 {

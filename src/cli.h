@@ -26,6 +26,9 @@ void cli_usage(const char *usage, const char *fmt, ...)
 #endif
 	;
 
+/* -h: "usage: ..." on standard output, exit 0. */
+void cli_help(const char *usage);
+
 /*
  * Option arguments, read with the format's number syntax.  Each returns 0,
  * or -1 when s is not of the form (the caller calls cli_usage).

@@ -1,0 +1,324 @@
+/*
+ * dmeval - evaluate curves and surfaces as plain columns.
+ */
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "dmlimits.h"
+#include "format.h"
+#include "num.h"
+
+static const char usage_text[] =
+    "dmeval [-u] [-d K] [-n N | -n NU,NV] [-t T]... [-f FILE] [-p X,Y,Z]...\n"
+    "              [-o FILE] [FILE]";
+
+#define MAXPARAM 1000000000L	/* most parameters per direction of -n */
+#define MAXOPT 4096		/* most -t and -p options */
+
+struct params {
+	long n, nu, nv;		/* -n: curves, and the surface grid */
+	double t[MAXOPT][2];	/* -t T or -t U,V */
+	int nt;
+	const char *tspec[MAXOPT];
+	const char *file;	/* -f */
+	double *fv[3];		/* -f values read for dimension 1 and 2 */
+	long *fl[3], fn[3];
+	double proj[MAXOPT][3];	/* -p */
+	int np;
+	int d;			/* -d */
+	int u;			/* -u */
+};
+
+static void
+usage(const char *fmt, const char *arg)
+{
+	cli_usage(usage_text, fmt, arg);
+}
+
+static double
+lerp_param(double a, double b, long i, long n)
+{
+	if (n == 1 || i == 0)
+		return a;
+	if (i == n - 1)
+		return b;
+	return a + (b - a) * ((double)i / (double)(n - 1));
+}
+
+/* The -f values for objects of dimension dim, read once. */
+static int
+file_params(struct params *pa, int dim, struct dm_err *e)
+{
+	if (pa->fv[dim] == NULL && pa->fn[dim] == 0 &&
+	    dm_read_params(pa->file, dim, &pa->fv[dim], &pa->fl[dim], &pa->fn[dim], e) < 0)
+		return -1;
+	return 0;
+}
+
+static int
+outside(double x, double lo, double hi)
+{
+	return !(x >= lo && x <= hi);
+}
+
+static int
+domain_error(struct dm_err *e, const char *file, long line, const char *what,
+    double x, double lo, double hi, const struct dm_object *o)
+{
+	char a[NUM_MAXLEN + 1], b[NUM_MAXLEN + 1], t[NUM_MAXLEN + 1];
+	const char *of = o->kind == DM_OBJ_CURVE ? o->curve.file : o->surface.file;
+	long ol = o->kind == DM_OBJ_CURVE ? o->curve.line : o->surface.line;
+
+	num_format(a, lo);
+	num_format(b, hi);
+	num_format(t, x);
+	if (file == NULL)
+		return dm_errf(e, of, ol, "%s %s outside the domain [%s, %s]", what, t, a, b);
+	return dm_errf(e, file, line, "%s %s outside the domain [%s, %s] of the %s at %s:%ld",
+	    what, t, a, b, o->kind == DM_OBJ_CURVE ? "curve" : "surface", of, ol);
+}
+
+/* Every given parameter inside its object's domain; before any output. */
+static int
+check_params(struct params *pa, const struct dm_doc *doc, struct dm_err *e)
+{
+	int i, k, dim;
+	long j;
+
+	for (i = 0; i < doc->nobj; i++) {
+		const struct dm_object *o = &doc->obj[i];
+		double lo[2], hi[2];
+		if (o->kind == DM_OBJ_CURVE) {
+			dim = 1;
+			lo[0] = curve_tmin(&o->curve);
+			hi[0] = curve_tmax(&o->curve);
+			if (pa->np > 0)
+				continue;
+		} else {
+			dim = 2;
+			lo[0] = surface_umin(&o->surface);
+			hi[0] = surface_umax(&o->surface);
+			lo[1] = surface_vmin(&o->surface);
+			hi[1] = surface_vmax(&o->surface);
+			if (pa->np > 0)
+				return dm_errf(e, o->surface.file, o->surface.line,
+				    "-p projects onto curves, this is a surface");
+		}
+		for (k = 0; k < pa->nt; k++) {
+			if ((dim == 1) != (strchr(pa->tspec[k], ',') == NULL))
+				return dm_errf(e, NULL, 0, "-t %s: a %s needs -t %s", pa->tspec[k],
+				    dim == 1 ? "curve" : "surface", dim == 1 ? "T" : "U,V");
+			for (j = 0; j < dim; j++)
+				if (outside(pa->t[k][j], lo[j], hi[j]))
+					return domain_error(e, NULL, 0, "parameter",
+					    pa->t[k][j], lo[j], hi[j], o);
+		}
+		if (pa->file) {
+			if (file_params(pa, dim, e) < 0)
+				return -1;
+			for (j = 0; j < pa->fn[dim]; j++)
+				for (k = 0; k < dim; k++)
+					if (outside(pa->fv[dim][dim * j + k], lo[k], hi[k]))
+						return domain_error(e,
+						    strcmp(pa->file, "-") ? pa->file : "<stdin>",
+						    pa->fl[dim][j], "parameter",
+						    pa->fv[dim][dim * j + k], lo[k], hi[k], o);
+		}
+	}
+	return 0;
+}
+
+static void
+curve_row(struct dm_out *o, const struct dm_curve *c, double t, const struct params *pa)
+{
+	double D[3 * (DM_MAXDEG + 1)];
+
+	if (pa->u) {
+		out_num(o, t);
+		out_char(o, ' ');
+	}
+	if (pa->d == 0)
+		curve_point(c, t, D);
+	else
+		curve_derivs(c, t, pa->d, D);
+	out_nums(o, D, 3 * (pa->d + 1));
+	out_char(o, '\n');
+}
+
+static void
+surface_row(struct dm_out *o, const struct dm_surface *s, double u, double v,
+    const struct params *pa)
+{
+	double D[3 * (DM_MAXDEG + 1) * (DM_MAXDEG + 2) / 2];
+
+	if (pa->u) {
+		out_num(o, u);
+		out_char(o, ' ');
+		out_num(o, v);
+		out_char(o, ' ');
+	}
+	surface_derivs(s, u, v, pa->d, D);
+	out_nums(o, D, 3 * (pa->d + 1) * (pa->d + 2) / 2);
+	out_char(o, '\n');
+}
+
+static void
+eval_curve(struct dm_out *o, const struct dm_curve *c, const struct params *pa)
+{
+	long i;
+	int k;
+
+	if (pa->np > 0) {
+		for (k = 0; k < pa->np; k++) {
+			double pt[3], dist, t = curve_invert(c, pa->proj[k], &dist);
+			curve_point(c, t, pt);
+			out_num(o, t);
+			out_char(o, ' ');
+			out_nums(o, pt, 3);
+			out_char(o, ' ');
+			out_num(o, dist);
+			out_char(o, '\n');
+		}
+		return;
+	}
+	if (pa->nt > 0 || pa->file) {
+		for (k = 0; k < pa->nt; k++)
+			curve_row(o, c, pa->t[k][0], pa);
+		for (i = 0; pa->file && i < pa->fn[1]; i++)
+			curve_row(o, c, pa->fv[1][i], pa);
+		return;
+	}
+	for (i = 0; i < pa->n; i++)
+		curve_row(o, c, lerp_param(curve_tmin(c), curve_tmax(c), i, pa->n), pa);
+}
+
+static void
+eval_surface(struct dm_out *o, const struct dm_surface *s, const struct params *pa)
+{
+	long i, j;
+	int k;
+
+	if (pa->nt > 0 || pa->file) {
+		for (k = 0; k < pa->nt; k++)
+			surface_row(o, s, pa->t[k][0], pa->t[k][1], pa);
+		for (i = 0; pa->file && i < pa->fn[2]; i++)
+			surface_row(o, s, pa->fv[2][2 * i], pa->fv[2][2 * i + 1], pa);
+		return;
+	}
+	for (i = 0; i < pa->nu; i++) {
+		double u = lerp_param(surface_umin(s), surface_umax(s), i, pa->nu);
+		if (i)
+			out_char(o, '\n');
+		for (j = 0; j < pa->nv; j++)
+			surface_row(o, s, u, lerp_param(surface_vmin(s), surface_vmax(s), j, pa->nv), pa);
+	}
+}
+
+static void
+parse_n(struct params *pa, const char *arg)
+{
+	const char *comma = strchr(arg, ',');
+	char a[32];
+
+	if (comma == NULL) {
+		if (cli_int(arg, 1, MAXPARAM, &pa->n) < 0)
+			usage("-n %s: not a count from 1 to 1000000000", arg);
+		pa->nu = pa->nv = pa->n;
+		return;
+	}
+	if ((size_t)(comma - arg) >= sizeof a)
+		usage("-n %s: not NU,NV", arg);
+	memcpy(a, arg, (size_t)(comma - arg));
+	a[comma - arg] = '\0';
+	if (cli_int(a, 1, MAXPARAM, &pa->nu) < 0 || cli_int(comma + 1, 1, MAXPARAM, &pa->nv) < 0)
+		usage("-n %s: not NU,NV counts from 1 to 1000000000", arg);
+	if (pa->nu * pa->nv > MAXPARAM)
+		usage("-n %s: grid above 1000000000 points", arg);
+	pa->n = pa->nu;
+}
+
+int
+main(int argc, char **argv)
+{
+	static struct params pa;
+	struct dm_doc doc;
+	struct dm_err e;
+	struct dm_out o;
+	const char *outpath = NULL;
+	long d;
+	int ch, i;
+
+	cli_init("dmeval");
+	pa.n = 101;
+	pa.nu = pa.nv = 101;
+	while ((ch = getopt(argc, argv, "d:f:hn:o:p:t:u")) != -1) {
+		switch (ch) {
+		case 'd':
+			if (cli_int(optarg, 0, DM_MAXDEG, &d) < 0)
+				usage("-d %s: not an order from 0 to 24", optarg);
+			pa.d = (int)d;
+			break;
+		case 'f':
+			pa.file = optarg;
+			break;
+		case 'n':
+			parse_n(&pa, optarg);
+			break;
+		case 'o':
+			outpath = optarg;
+			break;
+		case 'p':
+			if (pa.np == MAXOPT)
+				usage("too many -p options", NULL);
+			if (cli_doubles(optarg, 3, pa.proj[pa.np]) < 0)
+				usage("-p %s: not X,Y,Z", optarg);
+			pa.np++;
+			break;
+		case 't':
+			if (pa.nt == MAXOPT)
+				usage("too many -t options", NULL);
+			if (cli_doubles(optarg, 1, pa.t[pa.nt]) < 0 &&
+			    cli_doubles(optarg, 2, pa.t[pa.nt]) < 0)
+				usage("-t %s: not T or U,V", optarg);
+			pa.tspec[pa.nt++] = optarg;
+			break;
+		case 'u':
+			pa.u = 1;
+			break;
+		case 'h':
+			cli_help(usage_text);
+			break;
+		default:
+			cli_usage(usage_text, NULL);
+		}
+	}
+	argc -= optind;
+	argv += optind;
+	if (argc > 1)
+		usage("more than one input file", NULL);
+	if (pa.np > 0 && (pa.nt > 0 || pa.file))
+		usage("-p does not combine with -t or -f", NULL);
+
+	if (dm_read_path(argc ? argv[0] : "-", &doc, &e) < 0 ||
+	    check_params(&pa, &doc, &e) < 0 ||
+	    out_open(&o, outpath, &e) < 0)
+		cli_fail(&e);
+	for (i = 0; i < doc.nobj; i++) {
+		if (i)
+			out_str(&o, "\n\n");
+		if (doc.obj[i].kind == DM_OBJ_CURVE)
+			eval_curve(&o, &doc.obj[i].curve, &pa);
+		else
+			eval_surface(&o, &doc.obj[i].surface, &pa);
+	}
+	if (out_close(&o, 1, &e) < 0)
+		cli_fail(&e);
+	dm_doc_free(&doc);
+	for (i = 1; i <= 2; i++) {
+		free(pa.fv[i]);
+		free(pa.fl[i]);
+	}
+	return 0;
+}
