@@ -1,0 +1,218 @@
+/*
+ * band.c - symmetric banded matrices (see band.h for the layout).
+ */
+#include <math.h>
+#include <stddef.h>
+
+#include "band.h"
+
+#define AT(a, p, i, k)	((a)[(size_t)(i) * (size_t)((p) + 1) + (size_t)(k)])
+
+double
+band_get(int n, int p, const double *a, int i, int j)
+{
+	if (i > j) {
+		int t = i;
+		i = j;
+		j = t;
+	}
+	if (i < 0 || j >= n || j - i > p)
+		return 0;
+	return AT(a, p, i, j - i);
+}
+
+void
+band_add(int n, int p, double *a, int i, int j, double v)
+{
+	(void)n;
+	if (i > j) {
+		int t = i;
+		i = j;
+		j = t;
+	}
+	AT(a, p, i, j - i) += v;
+}
+
+void
+band_mul(int n, int p, const double *a, const double *x, double *y)
+{
+	int i, k;
+
+	for (i = 0; i < n; i++)
+		y[i] = 0;
+	for (i = 0; i < n; i++) {
+		y[i] += AT(a, p, i, 0) * x[i];
+		for (k = 1; k <= p && i + k < n; k++) {
+			y[i] += AT(a, p, i, k) * x[i + k];
+			y[i + k] += AT(a, p, i, k) * x[i];
+		}
+	}
+}
+
+double
+band_norm1(int n, int p, const double *a)
+{
+	double best = 0, s;
+	int i, j;
+
+	/* Column j: A(i, j) for j - p <= i <= j + p. */
+	for (j = 0; j < n; j++) {
+		s = 0;
+		for (i = j - p < 0 ? 0 : j - p; i <= j + p && i < n; i++)
+			s += fabs(band_get(n, p, a, i, j));
+		if (s > best)
+			best = s;
+	}
+	return best;
+}
+
+int
+band_cholesky(int n, int p, double *a, int *bad)
+{
+	int i, j, k, k0;
+	double d, s, piv;
+
+	for (i = 0; i < n; i++) {
+		/* U(i,i)^2 = A(i,i) - sum over the rows k above that reach column i. */
+		k0 = i - p < 0 ? 0 : i - p;
+		d = AT(a, p, i, 0);
+		s = d;
+		for (k = k0; k < i; k++)
+			s -= AT(a, p, k, i - k) * AT(a, p, k, i - k);
+		/*
+		 * A pivot that keeps less than 1e-14 of the diagonal is all
+		 * rounding: the matrix is singular to working precision.
+		 */
+		if (!(s > 1e-14 * fabs(d)) || !(d > 0)) {
+			if (bad)
+				*bad = i;
+			return -1;
+		}
+		piv = sqrt(s);
+		AT(a, p, i, 0) = piv;
+		for (j = i + 1; j <= i + p && j < n; j++) {
+			k0 = j - p < 0 ? 0 : j - p;
+			s = AT(a, p, i, j - i);
+			for (k = k0; k < i; k++)
+				s -= AT(a, p, k, i - k) * AT(a, p, k, j - k);
+			AT(a, p, i, j - i) = s / piv;
+		}
+	}
+	return 0;
+}
+
+static void
+solve_one(int n, int p, const double *u, double *x)
+{
+	int i, k, k0;
+	double s;
+
+	/* U^T y = b, forward. */
+	for (i = 0; i < n; i++) {
+		k0 = i - p < 0 ? 0 : i - p;
+		s = x[i];
+		for (k = k0; k < i; k++)
+			s -= AT(u, p, k, i - k) * x[k];
+		x[i] = s / AT(u, p, i, 0);
+	}
+	/* U x = y, backward. */
+	for (i = n - 1; i >= 0; i--) {
+		s = x[i];
+		for (k = 1; k <= p && i + k < n; k++)
+			s -= AT(u, p, i, k) * x[i + k];
+		x[i] = s / AT(u, p, i, 0);
+	}
+}
+
+void
+band_solve(int n, int p, const double *u, double *b, int nrhs)
+{
+	int r;
+
+	for (r = 0; r < nrhs; r++)
+		solve_one(n, p, u, b + (size_t)r * (size_t)n);
+}
+
+void
+band_solve_refined(int n, int p, const double *a, const double *u,
+    double *b, double *work)
+{
+	double *r = work, *ax = work + n;
+	int i;
+
+	for (i = 0; i < n; i++)
+		r[i] = b[i];
+	solve_one(n, p, u, b);
+	/* r = b - A x, then x += A^-1 r: one step of iterative refinement. */
+	band_mul(n, p, a, b, ax);
+	for (i = 0; i < n; i++)
+		r[i] -= ax[i];
+	solve_one(n, p, u, r);
+	for (i = 0; i < n; i++)
+		b[i] += r[i];
+}
+
+double
+band_condest(int n, int p, const double *a, const double *u, double *work)
+{
+	double *y = work, *z = work + n, *sgn = work + 2 * (size_t)n;
+	double est = 0, old = 0, alt, zx, zmax;
+	int i, iter, jmax, unit = -1, same;
+
+	if (n == 0)
+		return 1;
+	/* Higham alg. 15.4 for |A^-1|_1; A^-T = A^-1 as A is symmetric. */
+	for (i = 0; i < n; i++)
+		y[i] = 1.0 / n;
+	for (iter = 0; iter < 5; iter++) {
+		solve_one(n, p, u, y);
+		est = 0;
+		for (i = 0; i < n; i++)
+			est += fabs(y[i]);
+		/* Stop when the sign pattern repeats or the estimate stalls. */
+		if (iter > 0) {
+			same = 1;
+			for (i = 0; i < n && same; i++)
+				if ((y[i] >= 0 ? 1 : -1) != sgn[i])
+					same = 0;
+			if (same || est <= old) {
+				if (est < old)
+					est = old;
+				break;
+			}
+		}
+		for (i = 0; i < n; i++)
+			z[i] = sgn[i] = y[i] >= 0 ? 1 : -1;
+		old = est;
+		solve_one(n, p, u, z);
+		jmax = 0;
+		zmax = -1;
+		for (i = 0; i < n; i++)
+			if (fabs(z[i]) > zmax) {
+				zmax = fabs(z[i]);
+				jmax = i;
+			}
+		if (unit < 0) {
+			zx = 0;
+			for (i = 0; i < n; i++)
+				zx += z[i] / n;
+		} else
+			zx = z[unit];
+		if (iter > 0 && zmax <= zx)
+			break;
+		unit = jmax;
+		for (i = 0; i < n; i++)
+			y[i] = i == jmax ? 1 : 0;
+	}
+	/* The alternating vector guards against the estimator's blind spots. */
+	for (i = 0; i < n; i++)
+		y[i] = (i % 2 ? -1 : 1) * (1 + (n > 1 ? (double)i / (n - 1) : 0));
+	solve_one(n, p, u, y);
+	alt = 0;
+	for (i = 0; i < n; i++)
+		alt += fabs(y[i]);
+	alt = 2 * alt / (3.0 * n);
+	if (alt > est)
+		est = alt;
+	return est * band_norm1(n, p, a);
+}

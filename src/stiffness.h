@@ -1,0 +1,37 @@
+/*
+ * stiffness.h - the deformation energy of a B-spline curve as a banded
+ * matrix (paper sec. 2, eqs. 19-28).
+ *
+ * With C(t) = sum N_i(t) P_i the energy
+ *	U = 1/2 int alpha |C'|^2 + beta |C''|^2 dt
+ * is 1/2 P^T K P per coordinate with
+ *	K_ij = int alpha N_i' N_j' + beta N_i'' N_j'' dt.
+ * N_i and N_j overlap only when |i - j| <= p, so K is banded with half
+ * bandwidth p and is kept as its upper band (band.h).  The elastic
+ * foundation of rest mode adds gamma int N_i N_j (the mass matrix).
+ */
+#ifndef DM_STIFFNESS_H
+#define DM_STIFFNESS_H
+
+/*
+ * The m-point Gauss-Legendre rule on [-1, 1], 1 <= m <= DM_MAXDEG + 1:
+ * nodes x (ascending) and weights w, by Newton's method on the Legendre
+ * polynomial P_m (three-term recurrence).  Exact for polynomials of degree
+ * 2m - 1.
+ */
+void gauss_legendre(int m, double *x, double *w);
+
+/*
+ * Add alpha int N'N' + beta int N''N'' + gamma int N N to the upper band K
+ * (n * (p + 1) numbers, see band.h), element by element: one element per
+ * non-empty knot span, Gauss-Legendre with p points when gamma is 0 (the
+ * integrand has degree 2p - 2) and p + 1 points otherwise (degree 2p), so
+ * every integral is exact up to rounding.  O(n p^3).
+ */
+void stiffness_add(int n, int p, const double *U, double alpha, double beta,
+    double gamma, double *K);
+
+/* 1/2 x^T K x, for x of n numbers taken every stride doubles. */
+double stiffness_energy(int n, int p, const double *K, const double *x, int stride);
+
+#endif

@@ -1,0 +1,219 @@
+/*
+ * test_band.c - the banded Cholesky, solves and condition estimate against
+ * dense Gaussian elimination written here.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "band.h"
+
+static int failed;
+
+static void
+check(int ok, const char *what)
+{
+	printf("%s - %s\n", ok ? "ok" : "not ok", what);
+	if (!ok)
+		failed = 1;
+}
+
+static double
+rnd(unsigned *s)
+{
+	*s = *s * 1103515245u + 12345u;
+	return ((*s >> 8) & 0xffff) / 65536.0 - 0.5;
+}
+
+/* Dense A from the band. */
+static void
+dense(int n, int p, const double *a, double *A)
+{
+	int i, j;
+
+	for (i = 0; i < n; i++)
+		for (j = 0; j < n; j++)
+			A[i * n + j] = band_get(n, p, a, i, j);
+}
+
+/* Solve A x = b densely by Gaussian elimination with partial pivoting. */
+static void
+gauss(int n, double *A, double *b)
+{
+	int i, j, k, piv;
+	double t;
+
+	for (k = 0; k < n; k++) {
+		piv = k;
+		for (i = k + 1; i < n; i++)
+			if (fabs(A[i * n + k]) > fabs(A[piv * n + k]))
+				piv = i;
+		for (j = 0; j < n; j++) {
+			t = A[k * n + j];
+			A[k * n + j] = A[piv * n + j];
+			A[piv * n + j] = t;
+		}
+		t = b[k];
+		b[k] = b[piv];
+		b[piv] = t;
+		for (i = k + 1; i < n; i++) {
+			t = A[i * n + k] / A[k * n + k];
+			for (j = k; j < n; j++)
+				A[i * n + j] -= t * A[k * n + j];
+			b[i] -= t * b[k];
+		}
+	}
+	for (i = n - 1; i >= 0; i--) {
+		for (j = i + 1; j < n; j++)
+			b[i] -= A[i * n + j] * b[j];
+		b[i] /= A[i * n + i];
+	}
+}
+
+/* The exact 1-norm condition number, densely: columns of A^-1 one by one. */
+static double
+cond1(int n, int p, const double *a)
+{
+	double *A = malloc(sizeof *A * n * n), *col = malloc(sizeof *col * n);
+	double inv = 0, nrm = 0, s;
+	int i, j;
+
+	for (j = 0; j < n; j++) {
+		dense(n, p, a, A);
+		for (i = 0; i < n; i++)
+			col[i] = i == j ? 1 : 0;
+		gauss(n, A, col);
+		s = 0;
+		for (i = 0; i < n; i++)
+			s += fabs(col[i]);
+		if (s > inv)
+			inv = s;
+	}
+	dense(n, p, a, A);
+	for (j = 0; j < n; j++) {
+		s = 0;
+		for (i = 0; i < n; i++)
+			s += fabs(A[i * n + j]);
+		if (s > nrm)
+			nrm = s;
+	}
+	free(A);
+	free(col);
+	return inv * nrm;
+}
+
+/* A random symmetric positive definite band (diagonally dominant + scale). */
+static void
+spd(int n, int p, double *a, unsigned *seed, double dom)
+{
+	int i, k;
+
+	for (i = 0; i < n * (p + 1); i++)
+		a[i] = 0;
+	for (i = 0; i < n; i++)
+		for (k = 1; k <= p && i + k < n; k++)
+			a[i * (p + 1) + k] = rnd(seed);
+	for (i = 0; i < n; i++) {
+		double s = 0;
+
+		for (k = -p; k <= p; k++)
+			if (k != 0)
+				s += fabs(band_get(n, p, a, i, i + k));
+		a[i * (p + 1)] = s * dom + 1e-3 + fabs(rnd(seed));
+	}
+}
+
+int
+main(void)
+{
+	enum { N = 40 };
+	double a[N * 8], u[N * 8], A[N * N], b[3 * N], x[3 * N], y[N], work[3 * N];
+	unsigned seed = 7;
+	int n = N, p, i, r, bad;
+	double err, est, truth;
+
+	for (p = 1; p <= 7; p += 2) {
+		char what[128];
+
+		spd(n, p, a, &seed, 1.01);
+		for (i = 0; i < n * (p + 1); i++)
+			u[i] = a[i];
+		check(band_cholesky(n, p, u, &bad) == 0, "cholesky of an spd band");
+		for (r = 0; r < 3; r++)
+			for (i = 0; i < n; i++)
+				b[r * n + i] = x[r * n + i] = rnd(&seed);
+		band_solve(n, p, u, x, 3);
+		err = 0;
+		for (r = 0; r < 3; r++) {
+			dense(n, p, a, A);
+			gauss(n, A, b + r * n);
+			for (i = 0; i < n; i++)
+				if (fabs(x[r * n + i] - b[r * n + i]) > err)
+					err = fabs(x[r * n + i] - b[r * n + i]);
+		}
+		snprintf(what, sizeof what, "p=%d three right-hand sides agree with dense elimination (%.1e)", p, err);
+		check(err < 1e-11, what);
+
+		/* band_mul against the dense product. */
+		band_mul(n, p, a, x, y);
+		dense(n, p, a, A);
+		err = 0;
+		for (i = 0; i < n; i++) {
+			double s = 0;
+			int j;
+
+			for (j = 0; j < n; j++)
+				s += A[i * n + j] * x[j];
+			if (fabs(s - y[i]) > err)
+				err = fabs(s - y[i]);
+		}
+		check(err < 1e-13, "band_mul is the dense product");
+
+		/* Refined solve. */
+		for (i = 0; i < n; i++)
+			x[i] = y[i];
+		band_solve_refined(n, p, a, u, x, work);
+		band_mul(n, p, a, x, b);
+		err = 0;
+		for (i = 0; i < n; i++)
+			if (fabs(b[i] - y[i]) > err)
+				err = fabs(b[i] - y[i]);
+		check(err < 1e-13, "refined solve has a tiny residual");
+
+		/* The condition estimate is a lower bound within a factor 3. */
+		est = band_condest(n, p, a, u, work);
+		truth = cond1(n, p, a);
+		snprintf(what, sizeof what, "p=%d condition estimate %.4g vs true %.4g", p, est, truth);
+		check(est <= truth * (1 + 1e-9) && est >= truth / 3, what);
+	}
+
+	/* An ill-conditioned band: the 1D Laplacian with one end held, cond ~ n^2. */
+	{
+		p = 1;
+		for (i = 0; i < n; i++) {
+			a[i * 2] = 2;
+			a[i * 2 + 1] = i + 1 < n ? -1 : 0;
+		}
+		a[(n - 1) * 2] = 1;	/* free end */
+		for (i = 0; i < n * 2; i++)
+			u[i] = a[i];
+		check(band_cholesky(n, p, u, &bad) == 0, "held laplacian factors");
+		est = band_condest(n, p, a, u, work);
+		truth = cond1(n, p, a);
+		check(est <= truth * (1 + 1e-9) && est >= truth / 3,
+		    "laplacian condition estimate within a factor 3");
+		/* Free at both ends: the constants are a null vector. */
+		a[0] = 1;
+		for (i = 0; i < n * 2; i++)
+			u[i] = a[i];
+		check(band_cholesky(n, p, u, &bad) == -1 && bad == n - 1,
+		    "singular band (constants in the null space) is refused at the last row");
+	}
+	{
+		/* A negative diagonal is refused at once. */
+		double m[4] = { -1, 0, 1, 0 };
+
+		check(band_cholesky(2, 1, m, &bad) == -1 && bad == 0, "indefinite band refused");
+	}
+	return failed;
+}
