@@ -1,0 +1,1275 @@
+/*
+ * svg.c - the SVG writer of dmsvg(1): view transform, adaptive sampling
+ * and the picture's layers.  The view transform is described in svg.h and
+ * in dmsvg(1); every number in the picture is a pixel coordinate written
+ * with two decimals by put_px, so the output is the same byte for byte.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "curve.h"
+#include "dmlimits.h"
+#include "surface.h"
+#include "svg.h"
+
+/*
+ * Adaptive sampling: every knot span is halved at least MINDEPTH times
+ * (8 pieces, so that an S-shaped span cannot hide behind a straight chord)
+ * and at most MAXDEPTH times, until the middle of a piece lies within TOL
+ * pixels of the piece's chord.
+ */
+#define SAMPLE_MINDEPTH	3
+#define SAMPLE_MAXDEPTH	10
+#define SAMPLE_TOL	0.2
+
+#define MARGIN_FRAC	0.05	/* fitted window: margin of 5% of the smaller side */
+#define ARROW_LEN	40.0	/* derivative and force arrows, pixels */
+#define HEAD_LEN	8.0
+#define TICK_HALF	4.0	/* knot ticks, half length in pixels */
+#define MARK_HALF	4.0	/* "before" squares, half side */
+#define TARGET_R	4.0	/* target circles */
+#define POINT_R		2.5	/* control points */
+#define SURF_LINES	32	/* most iso-parameter lines at knots per direction */
+#define SURF_MININT	8	/* fewest intervals between iso-parameter lines */
+#define PATH_PER_LINE	8	/* points per line of a path's d attribute */
+#define DEG_TO_RAD	(3.14159265358979323846 / 180.0)
+
+static const char *const palette[] = {
+	"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
+	"#9467bd", "#8c564b", "#e377c2", "#17becf"
+};
+#define NPALETTE ((int)(sizeof palette / sizeof palette[0]))
+
+static const struct {
+	const char *name;
+	int bit;
+} layer_names[] = {
+	{ "surface", SVG_SURFACE },
+	{ "polygon", SVG_POLYGON },
+	{ "curve", SVG_CURVE },
+	{ "knots", SVG_KNOTS },
+	{ "points", SVG_POINTS },
+	{ "constraints", SVG_CONSTRAINTS },
+	{ "legend", SVG_LEGEND },
+	{ "all", SVG_ALL_LAYERS }
+};
+
+int
+svg_layers(const char *s, int *mask)
+{
+	size_t i, len;
+	const char *comma;
+	int m = 0, found;
+
+	for (;;) {
+		comma = strchr(s, ',');
+		len = comma ? (size_t)(comma - s) : strlen(s);
+		found = 0;
+		for (i = 0; i < sizeof layer_names / sizeof layer_names[0]; i++) {
+			if (strlen(layer_names[i].name) == len &&
+			    strncmp(layer_names[i].name, s, len) == 0) {
+				m |= layer_names[i].bit;
+				found = 1;
+			}
+		}
+		if (!found)
+			return -1;
+		if (comma == NULL)
+			break;
+		s = comma + 1;
+	}
+	*mask = m;
+	return 0;
+}
+
+/* cos and sin of an angle in degrees, exact at multiples of 90. */
+static void
+cos_sin_deg(double deg, double *c, double *s)
+{
+	double a = fmod(deg, 360.0);
+
+	if (a < 0)
+		a += 360.0;
+	if (a == 0.0) {
+		*c = 1;
+		*s = 0;
+	} else if (a == 90.0) {
+		*c = 0;
+		*s = 1;
+	} else if (a == 180.0) {
+		*c = -1;
+		*s = 0;
+	} else if (a == 270.0) {
+		*c = 0;
+		*s = -1;
+	} else {
+		*c = cos(a * DEG_TO_RAD);
+		*s = sin(a * DEG_TO_RAD);
+	}
+}
+
+static void
+set_scale(struct svg_view *v)
+{
+	double w = v->x1 - v->x0, h = v->y1 - v->y0;
+	double sw = (v->width - 2 * v->margin) / w;
+	double sh = (v->height - 2 * v->margin) / h;
+
+	/* a zero extent (a point, a line seen along an axis) sets no scale */
+	if (!(w > 0))
+		sw = HUGE_VAL;
+	if (!(h > 0))
+		sh = HUGE_VAL;
+	v->scale = sw < sh ? sw : sh;
+	if (!isfinite(v->scale))
+		v->scale = 1;
+}
+
+void
+svg_view_init(struct svg_view *v, double az, double el, int width, int height)
+{
+	double ca, sa, ce, se;
+
+	memset(v, 0, sizeof *v);
+	cos_sin_deg(az, &ca, &sa);
+	cos_sin_deg(el, &ce, &se);
+	v->r[0] = ca;
+	v->r[1] = sa;
+	v->r[2] = 0;
+	v->u[0] = -sa * se;
+	v->u[1] = ca * se;
+	v->u[2] = ce;
+	v->d[0] = sa * ce;
+	v->d[1] = -ca * ce;
+	v->d[2] = se;
+	v->width = width;
+	v->height = height;
+	v->x0 = v->y0 = -1;
+	v->x1 = v->y1 = 1;
+	v->margin = MARGIN_FRAC * (width < height ? width : height);
+	set_scale(v);
+}
+
+void
+svg_view_window(struct svg_view *v, double x0, double y0, double x1, double y1)
+{
+	v->x0 = x0;
+	v->y0 = y0;
+	v->x1 = x1;
+	v->y1 = y1;
+	v->margin = 0;
+	v->windowed = 1;
+	set_scale(v);
+}
+
+void
+svg_project(const struct svg_view *v, const double p[3], double xy[2])
+{
+	xy[0] = p[0] * v->r[0] + p[1] * v->r[1] + p[2] * v->r[2];
+	xy[1] = p[0] * v->u[0] + p[1] * v->u[1] + p[2] * v->u[2];
+}
+
+void
+svg_pixel(const struct svg_view *v, const double p[3], double px[2])
+{
+	double xy[2];
+
+	svg_project(v, p, xy);
+	px[0] = 0.5 * v->width + v->scale * (xy[0] - 0.5 * (v->x0 + v->x1));
+	px[1] = 0.5 * v->height - v->scale * (xy[1] - 0.5 * (v->y0 + v->y1));
+}
+
+/* A vector (not a point) in pixels: the linear part of svg_pixel. */
+static void
+pixel_dir(const struct svg_view *v, const double d[3], double px[2])
+{
+	double xy[2];
+
+	svg_project(v, d, xy);
+	px[0] = v->scale * xy[0];
+	px[1] = -v->scale * xy[1];
+}
+
+/* ---- bounding boxes ---- */
+
+struct bbox {
+	double x0, y0, x1, y1;
+	int empty;
+};
+
+static void
+bbox_add(struct bbox *b, const double xy[2])
+{
+	if (b->empty) {
+		b->x0 = b->x1 = xy[0];
+		b->y0 = b->y1 = xy[1];
+		b->empty = 0;
+		return;
+	}
+	if (xy[0] < b->x0)
+		b->x0 = xy[0];
+	if (xy[0] > b->x1)
+		b->x1 = xy[0];
+	if (xy[1] < b->y0)
+		b->y0 = xy[1];
+	if (xy[1] > b->y1)
+		b->y1 = xy[1];
+}
+
+/* ---- output of numbers and text ---- */
+
+/* A pixel coordinate, rounded to 1/100, trailing zeros dropped. */
+static void
+put_px(struct dm_out *o, double x)
+{
+	long long q;
+	int frac;
+
+	if (!(x < 1e9))
+		x = 1e9;
+	if (!(x > -1e9))
+		x = -1e9;
+	q = llround(x * 100);
+	if (q < 0) {
+		out_char(o, '-');
+		q = -q;
+	}
+	out_long(o, (long)(q / 100));
+	frac = (int)(q % 100);
+	if (frac != 0) {
+		out_char(o, '.');
+		out_char(o, '0' + frac / 10);
+		if (frac % 10 != 0)
+			out_char(o, '0' + frac % 10);
+	}
+}
+
+static void
+put_attr(struct dm_out *o, const char *name, double x)
+{
+	out_char(o, ' ');
+	out_str(o, name);
+	out_str(o, "=\"");
+	put_px(o, x);
+	out_char(o, '"');
+}
+
+/* Length of the valid UTF-8 sequence of an XML character at s, or 0. */
+static int
+utf8_len(const unsigned char *s)
+{
+	unsigned char c = s[0];
+	int n, i;
+
+	if (c < 0x80)
+		return (c >= 0x20 && c != 0x7f) || c == '\t' ? 1 : 0;
+	if (c >= 0xc2 && c <= 0xdf)
+		n = 2;
+	else if (c >= 0xe0 && c <= 0xef)
+		n = 3;
+	else if (c >= 0xf0 && c <= 0xf4)
+		n = 4;
+	else
+		return 0;
+	for (i = 1; i < n; i++)
+		if ((s[i] & 0xc0) != 0x80)
+			return 0;
+	if ((c == 0xe0 && s[1] < 0xa0) || (c == 0xed && s[1] > 0x9f) ||
+	    (c == 0xf0 && s[1] < 0x90) || (c == 0xf4 && s[1] > 0x8f))
+		return 0;	/* overlong, surrogate, above U+10FFFF */
+	if (c == 0xef && s[1] == 0xbf && (s[2] == 0xbe || s[2] == 0xbf))
+		return 0;	/* U+FFFE, U+FFFF are not XML characters */
+	return n;
+}
+
+/*
+ * Text content: markup characters escaped, and anything that is not an
+ * XML character (control bytes, broken UTF-8) written as '?', so that a
+ * curve name can never make the file unreadable.  Returns the number of
+ * characters, for the legend's width.
+ */
+static int
+put_text(struct dm_out *o, const char *s)
+{
+	const unsigned char *p = (const unsigned char *)s;
+	int n, count = 0;
+
+	while (*p) {
+		n = utf8_len(p);
+		count++;
+		if (n == 0) {
+			out_char(o, '?');
+			p++;
+		} else if (*p == '&') {
+			out_str(o, "&amp;");
+			p++;
+		} else if (*p == '<') {
+			out_str(o, "&lt;");
+			p++;
+		} else if (*p == '>') {
+			out_str(o, "&gt;");
+			p++;
+		} else {
+			out_bytes(o, (const char *)p, (size_t)n);
+			p += n;
+		}
+	}
+	return count;
+}
+
+static int
+text_chars(const char *s)
+{
+	const unsigned char *p = (const unsigned char *)s;
+	int n, count = 0;
+
+	while (*p) {
+		n = utf8_len(p);
+		p += n ? n : 1;
+		count++;
+	}
+	return count;
+}
+
+/* ---- polylines: clipped to a generous rectangle around the picture ---- */
+
+/*
+ * A sink takes the points of one polyline.  In fitting mode it grows a
+ * bounding box in view coordinates; in drawing mode it writes a path in
+ * pixels, clipped to [-W, 2W] x [-H, 2H] (so that a zoomed picture keeps
+ * its coordinates within what renderers hold exactly, and small), and it
+ * opens the path element only when something is visible.
+ */
+struct sink {
+	const struct svg_view *v;
+	struct dm_out *o;	/* NULL: fitting */
+	struct bbox *bb;
+	double tol;		/* sampling tolerance in the sink's units */
+	const char *open;	/* element start, written before the first point */
+	int opened;
+	int have_prev;
+	double prev[2];		/* last point given, unclipped */
+	int pen;		/* the path ends at prev */
+	long long last[2];	/* last point written, in 1/100 pixel */
+	int npts;		/* points on the current line of d */
+	double cx0, cy0, cx1, cy1;	/* clip rectangle */
+};
+
+static void
+sink_init(struct sink *k, const struct svg_view *v, struct dm_out *o,
+    struct bbox *bb, double tol, const char *open)
+{
+	memset(k, 0, sizeof *k);
+	k->v = v;
+	k->o = o;
+	k->bb = bb;
+	k->tol = tol;
+	k->open = open;
+	k->cx0 = -v->width;
+	k->cy0 = -v->height;
+	k->cx1 = 2.0 * v->width;
+	k->cy1 = 2.0 * v->height;
+}
+
+/* A world point in the sink's units (view coordinates or pixels). */
+static void
+sink_map(const struct sink *k, const double p[3], double xy[2])
+{
+	if (k->o)
+		svg_pixel(k->v, p, xy);
+	else
+		svg_project(k->v, p, xy);
+}
+
+/* Liang-Barsky: clip a + s (b - a), s in [0, 1]; 0 when nothing is left. */
+static int
+clip_segment(const struct sink *k, const double a[2], const double b[2],
+    double ca[2], double cb[2])
+{
+	double s0 = 0, s1 = 1, d[2] = { b[0] - a[0], b[1] - a[1] };
+	double pq[4][2] = {
+		{ -d[0], a[0] - k->cx0 }, { d[0], k->cx1 - a[0] },
+		{ -d[1], a[1] - k->cy0 }, { d[1], k->cy1 - a[1] }
+	};
+	int i;
+
+	for (i = 0; i < 4; i++) {
+		double p = pq[i][0], q = pq[i][1], r;
+
+		if (p == 0) {
+			if (q < 0)
+				return 0;
+			continue;
+		}
+		r = q / p;
+		if (p < 0) {
+			if (r > s1)
+				return 0;
+			if (r > s0)
+				s0 = r;
+		} else {
+			if (r < s0)
+				return 0;
+			if (r < s1)
+				s1 = r;
+		}
+	}
+	ca[0] = a[0] + s0 * d[0];
+	ca[1] = a[1] + s0 * d[1];
+	cb[0] = a[0] + s1 * d[0];
+	cb[1] = a[1] + s1 * d[1];
+	return 1;
+}
+
+static void
+sink_put(struct sink *k, int cmd, const double xy[2])
+{
+	long long q[2] = { llround(xy[0] * 100), llround(xy[1] * 100) };
+
+	if (cmd == 'L' && q[0] == k->last[0] && q[1] == k->last[1])
+		return;		/* the same point to the written precision */
+	if (!k->opened) {
+		out_str(k->o, k->open);
+		out_str(k->o, " d=\"");
+		k->opened = 1;
+	} else
+		out_char(k->o, ++k->npts % PATH_PER_LINE == 0 ? '\n' : ' ');
+	out_char(k->o, cmd);
+	out_char(k->o, ' ');
+	put_px(k->o, xy[0]);
+	out_char(k->o, ' ');
+	put_px(k->o, xy[1]);
+	k->last[0] = q[0];
+	k->last[1] = q[1];
+}
+
+/* The next point of the polyline, already in the sink's units. */
+static void
+sink_xy(struct sink *k, const double xy[2])
+{
+	double ca[2], cb[2];
+
+	if (k->o == NULL) {
+		bbox_add(k->bb, xy);
+		return;
+	}
+	if (!k->have_prev) {
+		k->have_prev = 1;
+		k->pen = 0;
+	} else if (clip_segment(k, k->prev, xy, ca, cb)) {
+		if (!k->pen)
+			sink_put(k, 'M', ca);
+		sink_put(k, 'L', cb);
+		k->pen = cb[0] == xy[0] && cb[1] == xy[1];
+	} else
+		k->pen = 0;
+	k->prev[0] = xy[0];
+	k->prev[1] = xy[1];
+}
+
+/* A polyline of one point only draws nothing; start the next one. */
+static void
+sink_break(struct sink *k)
+{
+	k->have_prev = 0;
+	k->pen = 0;
+}
+
+static void
+sink_end(struct sink *k)
+{
+	if (k->o && k->opened)
+		out_str(k->o, "\"/>\n");
+	k->opened = 0;
+	k->npts = 0;
+	sink_break(k);
+}
+
+/* ---- what is sampled: a curve, or an iso-parameter line of a surface ---- */
+
+struct src {
+	const struct dm_curve *c;
+	const struct dm_surface *s;
+	int vary_v;		/* surface: v varies, u = fixed (else the converse) */
+	double fixed;
+};
+
+static void
+src_point(const struct src *f, double t, double p[3])
+{
+	if (f->c)
+		curve_point(f->c, t, p);
+	else if (f->vary_v)
+		surface_point(f->s, f->fixed, t, p);
+	else
+		surface_point(f->s, t, f->fixed, p);
+}
+
+/* Distance of m from the segment [a, b]. */
+static double
+seg_dist(const double m[2], const double a[2], const double b[2])
+{
+	double d[2] = { b[0] - a[0], b[1] - a[1] };
+	double e[2] = { m[0] - a[0], m[1] - a[1] };
+	double dd = d[0] * d[0] + d[1] * d[1], s;
+
+	if (dd == 0)
+		return hypot(e[0], e[1]);
+	s = (e[0] * d[0] + e[1] * d[1]) / dd;
+	if (s < 0)
+		s = 0;
+	if (s > 1)
+		s = 1;
+	return hypot(e[0] - s * d[0], e[1] - s * d[1]);
+}
+
+/* All three points beyond one edge of the clip rectangle. */
+static int
+outside(const struct sink *k, const double a[2], const double m[2], const double b[2])
+{
+	if (k->o == NULL)
+		return 0;
+	return (a[0] < k->cx0 && m[0] < k->cx0 && b[0] < k->cx0) ||
+	    (a[0] > k->cx1 && m[0] > k->cx1 && b[0] > k->cx1) ||
+	    (a[1] < k->cy0 && m[1] < k->cy0 && b[1] < k->cy0) ||
+	    (a[1] > k->cy1 && m[1] > k->cy1 && b[1] > k->cy1);
+}
+
+/*
+ * Recursive halving of [ta, tb] (a and b are its ends, given already):
+ * emits the points after a, up to and including b.
+ */
+static void
+sample_piece(const struct src *f, struct sink *k, double ta, const double a[2],
+    double tb, const double b[2], int depth)
+{
+	double tm = 0.5 * (ta + tb), p[3], m[2];
+
+	src_point(f, tm, p);
+	sink_map(k, p, m);
+	if (depth < SAMPLE_MINDEPTH || (depth < SAMPLE_MAXDEPTH &&
+	    !outside(k, a, m, b) && seg_dist(m, a, b) > k->tol)) {
+		sample_piece(f, k, ta, a, tm, m, depth + 1);
+		sample_piece(f, k, tm, m, tb, b, depth + 1);
+	} else {
+		sink_xy(k, m);
+		sink_xy(k, b);
+	}
+}
+
+/* Sample f over the knot spans of U (n functions, degree p), one polyline. */
+static void
+sample_spans(const struct src *f, struct sink *k, const double *U, int n, int p)
+{
+	double pt[3], a[2], b[2];
+	int i;
+
+	src_point(f, U[p], pt);
+	sink_map(k, pt, a);
+	sink_xy(k, a);
+	for (i = p; i < n; i++) {
+		if (!(U[i] < U[i + 1]))
+			continue;
+		src_point(f, U[i + 1], pt);
+		sink_map(k, pt, b);
+		sample_piece(f, k, U[i], a, U[i + 1], b, 0);
+		a[0] = b[0];
+		a[1] = b[1];
+	}
+	sink_end(k);
+}
+
+static void
+sample_curve(const struct dm_curve *c, struct sink *k)
+{
+	struct src f = { c, NULL, 0, 0 };
+
+	sample_spans(&f, k, c->U, c->n, c->p);
+}
+
+static int
+count_spans(const double *U, int n, int p)
+{
+	int i, ns = 0;
+
+	for (i = p; i < n; i++)
+		if (U[i] < U[i + 1])
+			ns++;
+	return ns;
+}
+
+/*
+ * The iso-parameter lines of one direction (knots U, n, p; the lines are
+ * at fixed values of this parameter and sampled over the other one): at
+ * every stride-th distinct knot, at most SURF_LINES + 1 of them, and
+ * between them so that there are at least SURF_MININT intervals.
+ */
+static void
+sample_isolines(const struct dm_surface *s, int vary_v, struct sink *k)
+{
+	const double *U = vary_v ? s->U : s->V;
+	int n = vary_v ? s->nu : s->nv, p = vary_v ? s->p : s->q;
+	const double *W = vary_v ? s->V : s->U;
+	int wn = vary_v ? s->nv : s->nu, wp = vary_v ? s->q : s->p;
+	int ns = count_spans(U, n, p), stride, sub, i, j, seen = 0;
+	double lo = U[p], hi;
+	struct src f = { NULL, s, vary_v, 0 };
+
+	stride = (ns + SURF_LINES - 1) / SURF_LINES;
+	sub = ns >= SURF_MININT ? 1 : (SURF_MININT + ns - 1) / ns;
+	for (i = p; i < n; i++) {
+		if (!(U[i] < U[i + 1]))
+			continue;
+		seen++;
+		if (seen % stride != 0 && i + 1 < n)
+			continue;	/* a span joined to the next interval */
+		hi = U[i + 1];
+		for (j = 0; j < sub; j++) {
+			f.fixed = lo + (hi - lo) * j / sub;
+			sample_spans(&f, k, W, wn, wp);
+		}
+		lo = hi;
+	}
+	f.fixed = U[n];
+	sample_spans(&f, k, W, wn, wp);
+}
+
+/* ---- constraints ---- */
+
+enum mark_kind { MARK_NONE, MARK_PAIR, MARK_DERIV, MARK_FORCE };
+
+/*
+ * What a record draws.  PAIR: the curve point before the manipulation
+ * (a, a square) and the target (b, a circle).  DERIV and FORCE: an arrow
+ * from the drawn curve's point a along the vector b.
+ */
+struct mark {
+	enum mark_kind kind;
+	double a[3], b[3];
+};
+
+/*
+ * The curve as it was before the manipulation: the nearest earlier curve
+ * of the stream with the same name (cat before.dm after.dm), else the
+ * curve itself (a stream not yet solved, or one where the original is not
+ * there: its points are the solved ones).
+ */
+static const struct dm_curve *
+before_curve(const struct dm_doc *doc, int i)
+{
+	const char *name = doc->obj[i].curve.name;
+	const char *other;
+	int j;
+
+	for (j = i - 1; j >= 0; j--) {
+		if (doc->obj[j].kind != DM_OBJ_CURVE)
+			continue;
+		other = doc->obj[j].curve.name;
+		if ((name == NULL && other == NULL) ||
+		    (name && other && strcmp(name, other) == 0))
+			return &doc->obj[j].curve;
+	}
+	return &doc->obj[i].curve;
+}
+
+static void
+record_mark(const struct dm_curve *now, const struct dm_curve *before,
+    const struct dm_record *r, struct mark *m)
+{
+	double t;
+
+	memset(m, 0, sizeof *m);
+	switch (r->kind) {
+	case DM_REC_PIN:
+		m->kind = MARK_PAIR;
+		curve_point(before, r->t, m->a);
+		memcpy(m->b, m->a, sizeof m->b);
+		return;
+	case DM_REC_DRAG:
+		m->kind = MARK_PAIR;
+		t = curve_invert(before, r->from, NULL);
+		curve_point(before, t, m->a);
+		memcpy(m->b, r->x, sizeof m->b);
+		return;
+	case DM_REC_FORCE:
+		m->kind = MARK_FORCE;
+		curve_point(now, r->t, m->a);
+		memcpy(m->b, r->x, sizeof m->b);
+		return;
+	default:
+		if (r->order == 0) {
+			m->kind = MARK_PAIR;
+			curve_point(before, r->t, m->a);
+		} else {
+			m->kind = MARK_DERIV;
+			curve_point(now, r->t, m->a);
+		}
+		memcpy(m->b, r->x, sizeof m->b);
+		return;
+	}
+}
+
+/* ---- fitting ---- */
+
+static void
+add_points(struct bbox *b, const struct svg_view *v, const double *P, long n)
+{
+	double xy[2];
+	long i;
+
+	for (i = 0; i < n; i++) {
+		svg_project(v, P + 4 * i, xy);
+		bbox_add(b, xy);
+	}
+}
+
+void
+svg_fit(struct svg_view *v, const struct dm_doc *doc, int layers)
+{
+	struct bbox hull = { 0, 0, 0, 0, 1 }, box = { 0, 0, 0, 0, 1 };
+	struct sink k;
+	struct mark m;
+	double xy[2], tol;
+	int i, j;
+
+	if (v->windowed)
+		return;
+	/* the control points bound every curve: a scale for the tolerance */
+	for (i = 0; i < doc->nobj; i++) {
+		const struct dm_object *ob = &doc->obj[i];
+
+		if (ob->kind == DM_OBJ_CURVE)
+			add_points(&hull, v, ob->curve.P, ob->curve.n);
+		else
+			add_points(&hull, v, ob->surface.P,
+			    (long)ob->surface.nu * ob->surface.nv);
+	}
+	tol = hull.empty ? 0 : 1e-4 * fmax(hull.x1 - hull.x0, hull.y1 - hull.y0);
+	sink_init(&k, v, NULL, &box, tol, NULL);
+	for (i = 0; i < doc->nobj; i++) {
+		const struct dm_object *ob = &doc->obj[i];
+
+		if (ob->kind == DM_OBJ_SURFACE) {
+			if (layers & SVG_SURFACE) {
+				sample_isolines(&ob->surface, 0, &k);
+				sample_isolines(&ob->surface, 1, &k);
+			}
+			if (layers & (SVG_POLYGON | SVG_POINTS))
+				add_points(&box, v, ob->surface.P,
+				    (long)ob->surface.nu * ob->surface.nv);
+			continue;
+		}
+		if (layers & (SVG_CURVE | SVG_KNOTS))
+			sample_curve(&ob->curve, &k);
+		if (layers & (SVG_POLYGON | SVG_POINTS))
+			add_points(&box, v, ob->curve.P, ob->curve.n);
+		if (!(layers & SVG_CONSTRAINTS))
+			continue;
+		for (j = 0; j < ob->nrec; j++) {
+			record_mark(&ob->curve, before_curve(doc, i), &ob->rec[j], &m);
+			svg_project(v, m.a, xy);
+			bbox_add(&box, xy);
+			if (m.kind == MARK_PAIR) {
+				svg_project(v, m.b, xy);
+				bbox_add(&box, xy);
+			}
+		}
+	}
+	if (box.empty)
+		return;		/* nothing drawn: the default window */
+	v->x0 = box.x0;
+	v->y0 = box.y0;
+	v->x1 = box.x1;
+	v->y1 = box.y1;
+	if (v->x1 - v->x0 == 0 && v->y1 - v->y0 == 0) {
+		/* a single point: a window of one unit around it */
+		v->x0 -= 0.5;
+		v->x1 += 0.5;
+		v->y0 -= 0.5;
+		v->y1 += 0.5;
+	}
+	set_scale(v);
+}
+
+/* ---- drawing ---- */
+
+static const char *
+colour(int i)
+{
+	return palette[i % NPALETTE];
+}
+
+static void
+begin_group(struct dm_out *o, const char *layer, const char *attrs)
+{
+	out_str(o, "<g id=\"layer-");
+	out_str(o, layer);
+	out_str(o, "\" ");
+	out_str(o, attrs);
+	out_str(o, ">\n");
+}
+
+/* Element start "<path id="KIND-N" stroke="COLOUR"" into buf. */
+static const char *
+path_open(char *buf, size_t size, const char *kind, int i)
+{
+	snprintf(buf, size, "<path id=\"%s-%d\" stroke=\"%s\"", kind, i + 1,
+	    colour(i));
+	return buf;
+}
+
+static void
+draw_polyline(struct dm_out *o, const struct svg_view *v, const double *P,
+    long n, long step, const char *open)
+{
+	struct sink k;
+	double xy[2];
+	long i;
+
+	sink_init(&k, v, o, NULL, SAMPLE_TOL, open);
+	for (i = 0; i < n; i++) {
+		svg_pixel(v, P + 4 * i * step, xy);
+		sink_xy(&k, xy);
+	}
+	sink_end(&k);
+}
+
+static int
+visible(const struct svg_view *v, const double px[2], double pad)
+{
+	return px[0] >= -pad && px[0] <= v->width + pad &&
+	    px[1] >= -pad && px[1] <= v->height + pad;
+}
+
+static void
+draw_circle(struct dm_out *o, const double c[2], double r, const char *cls,
+    const char *stroke, const char *fill)
+{
+	out_str(o, "<circle class=\"");
+	out_str(o, cls);
+	out_char(o, '"');
+	put_attr(o, "cx", c[0]);
+	put_attr(o, "cy", c[1]);
+	put_attr(o, "r", r);
+	if (stroke) {
+		out_str(o, " stroke=\"");
+		out_str(o, stroke);
+		out_char(o, '"');
+	}
+	if (fill) {
+		out_str(o, " fill=\"");
+		out_str(o, fill);
+		out_char(o, '"');
+	}
+	out_str(o, "/>\n");
+}
+
+static void
+draw_square(struct dm_out *o, const double c[2], const char *stroke)
+{
+	out_str(o, "<rect class=\"before\"");
+	put_attr(o, "x", c[0] - MARK_HALF);
+	put_attr(o, "y", c[1] - MARK_HALF);
+	put_attr(o, "width", 2 * MARK_HALF);
+	put_attr(o, "height", 2 * MARK_HALF);
+	out_str(o, " stroke=\"");
+	out_str(o, stroke);
+	out_str(o, "\"/>\n");
+}
+
+static void
+draw_segment(struct dm_out *o, const char *cls, const double a[2], const double b[2],
+    const char *stroke)
+{
+	out_str(o, "<line class=\"");
+	out_str(o, cls);
+	out_char(o, '"');
+	put_attr(o, "x1", a[0]);
+	put_attr(o, "y1", a[1]);
+	put_attr(o, "x2", b[0]);
+	put_attr(o, "y2", b[1]);
+	if (stroke) {
+		out_str(o, " stroke=\"");
+		out_str(o, stroke);
+		out_char(o, '"');
+	}
+	out_str(o, "/>\n");
+}
+
+/* An arrow of length pixels from a along the pixel direction d. */
+static void
+draw_arrow(struct dm_out *o, const char *cls, const double a[2], const double d[2],
+    double length, const char *stroke)
+{
+	double len = hypot(d[0], d[1]), e[2], tip[2], h[2];
+	/* the head's strokes at 25 degrees either side of the shaft */
+	const double c = 0.90630778703665, s = 0.42261826174070;
+
+	if (!(len > 0)) {
+		draw_circle(o, a, 1.5, cls, NULL, stroke);
+		return;
+	}
+	e[0] = d[0] / len;
+	e[1] = d[1] / len;
+	tip[0] = a[0] + length * e[0];
+	tip[1] = a[1] + length * e[1];
+	out_str(o, "<path class=\"");
+	out_str(o, cls);
+	out_str(o, "\" stroke=\"");
+	out_str(o, stroke);
+	out_str(o, "\" d=\"M ");
+	put_px(o, a[0]);
+	out_char(o, ' ');
+	put_px(o, a[1]);
+	out_str(o, " L ");
+	put_px(o, tip[0]);
+	out_char(o, ' ');
+	put_px(o, tip[1]);
+	h[0] = tip[0] - HEAD_LEN * (c * e[0] - s * e[1]);
+	h[1] = tip[1] - HEAD_LEN * (s * e[0] + c * e[1]);
+	out_str(o, " M ");
+	put_px(o, h[0]);
+	out_char(o, ' ');
+	put_px(o, h[1]);
+	out_str(o, " L ");
+	put_px(o, tip[0]);
+	out_char(o, ' ');
+	put_px(o, tip[1]);
+	h[0] = tip[0] - HEAD_LEN * (c * e[0] + s * e[1]);
+	h[1] = tip[1] - HEAD_LEN * (-s * e[0] + c * e[1]);
+	out_str(o, " L ");
+	put_px(o, h[0]);
+	out_char(o, ' ');
+	put_px(o, h[1]);
+	out_str(o, "\"/>\n");
+}
+
+static void
+draw_surfaces(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v)
+{
+	struct sink k;
+	int i;
+
+	begin_group(o, "surface", "fill=\"none\" stroke-width=\"0.6\"");
+	for (i = 0; i < doc->nobj; i++) {
+		if (doc->obj[i].kind != DM_OBJ_SURFACE)
+			continue;
+		out_str(o, "<g id=\"surface-");
+		out_long(o, i + 1);
+		out_str(o, "\" stroke=\"");
+		out_str(o, colour(i));
+		out_str(o, "\">\n");
+		sink_init(&k, v, o, NULL, SAMPLE_TOL, "<path");
+		sample_isolines(&doc->obj[i].surface, 0, &k);
+		sample_isolines(&doc->obj[i].surface, 1, &k);
+		out_str(o, "</g>\n");
+	}
+	out_str(o, "</g>\n");
+}
+
+static void
+draw_polygons(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v)
+{
+	char open[64];
+	int i, a, b;
+
+	begin_group(o, "polygon", "fill=\"none\" stroke-width=\"0.75\" "
+	    "stroke-dasharray=\"4,3\"");
+	for (i = 0; i < doc->nobj; i++) {
+		const struct dm_object *ob = &doc->obj[i];
+		const struct dm_surface *s = &ob->surface;
+
+		if (ob->kind == DM_OBJ_CURVE) {
+			draw_polyline(o, v, ob->curve.P, ob->curve.n, 1,
+			    path_open(open, sizeof open, "polygon", i));
+			continue;
+		}
+		/* the control net: rows P(a, .) and columns P(., b) */
+		out_str(o, "<g id=\"net-");
+		out_long(o, i + 1);
+		out_str(o, "\" stroke=\"");
+		out_str(o, colour(i));
+		out_str(o, "\">\n");
+		for (a = 0; a < s->nu; a++)
+			draw_polyline(o, v, s->P + 4L * a * s->nv, s->nv, 1, "<path");
+		for (b = 0; b < s->nv; b++)
+			draw_polyline(o, v, s->P + 4L * b, s->nu, s->nv, "<path");
+		out_str(o, "</g>\n");
+	}
+	out_str(o, "</g>\n");
+}
+
+static void
+draw_curves(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v)
+{
+	struct sink k;
+	char open[64];
+	int i;
+
+	begin_group(o, "curve", "fill=\"none\" stroke-width=\"1.5\" "
+	    "stroke-linejoin=\"round\"");
+	for (i = 0; i < doc->nobj; i++) {
+		if (doc->obj[i].kind != DM_OBJ_CURVE)
+			continue;
+		sink_init(&k, v, o, NULL, SAMPLE_TOL,
+		    path_open(open, sizeof open, "curve", i));
+		sample_curve(&doc->obj[i].curve, &k);
+	}
+	out_str(o, "</g>\n");
+}
+
+/* Ticks across the curve at its distinct knots in the domain. */
+static void
+draw_knots(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v)
+{
+	double d[6], px[2], t[2], len, a[2], b[2];
+	int i, j;
+
+	begin_group(o, "knots", "stroke-width=\"1\"");
+	for (i = 0; i < doc->nobj; i++) {
+		const struct dm_curve *c = &doc->obj[i].curve;
+
+		if (doc->obj[i].kind != DM_OBJ_CURVE)
+			continue;
+		out_str(o, "<g id=\"knots-");
+		out_long(o, i + 1);
+		out_str(o, "\" stroke=\"");
+		out_str(o, colour(i));
+		out_str(o, "\">\n");
+		for (j = c->p; j <= c->n; j++) {
+			if (j > c->p && c->U[j] == c->U[j - 1])
+				continue;
+			curve_derivs(c, c->U[j], 1, d);
+			svg_pixel(v, d, px);
+			if (!visible(v, px, TICK_HALF))
+				continue;
+			pixel_dir(v, d + 3, t);
+			len = hypot(t[0], t[1]);
+			if (len > 0) {
+				/* across the tangent: (t0, t1) turned by 90 degrees */
+				a[0] = px[0] - TICK_HALF * t[1] / len;
+				a[1] = px[1] + TICK_HALF * t[0] / len;
+				b[0] = px[0] + TICK_HALF * t[1] / len;
+				b[1] = px[1] - TICK_HALF * t[0] / len;
+			} else {
+				a[0] = b[0] = px[0];
+				a[1] = px[1] - TICK_HALF;
+				b[1] = px[1] + TICK_HALF;
+			}
+			draw_segment(o, "knot", a, b, NULL);
+		}
+		out_str(o, "</g>\n");
+	}
+	out_str(o, "</g>\n");
+}
+
+static void
+draw_points(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v)
+{
+	double px[2];
+	const double *P;
+	long n, j;
+	int i;
+
+	begin_group(o, "points", "stroke=\"none\"");
+	for (i = 0; i < doc->nobj; i++) {
+		const struct dm_object *ob = &doc->obj[i];
+
+		if (ob->kind == DM_OBJ_CURVE) {
+			P = ob->curve.P;
+			n = ob->curve.n;
+		} else {
+			P = ob->surface.P;
+			n = (long)ob->surface.nu * ob->surface.nv;
+		}
+		out_str(o, "<g id=\"points-");
+		out_long(o, i + 1);
+		out_str(o, "\" fill=\"");
+		out_str(o, colour(i));
+		out_str(o, "\">\n");
+		for (j = 0; j < n; j++) {
+			svg_pixel(v, P + 4 * j, px);
+			if (visible(v, px, POINT_R))
+				draw_circle(o, px, POINT_R, "cp", NULL, NULL);
+		}
+		out_str(o, "</g>\n");
+	}
+	out_str(o, "</g>\n");
+}
+
+/* Which kinds of marks were drawn, for the legend. */
+enum { SEEN_PAIR = 1, SEEN_DERIV = 2, SEEN_FORCE = 4 };
+
+static int
+draw_constraints(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v)
+{
+	struct mark m;
+	double a[2], b[2];
+	int i, j, seen = 0;
+	const char *col;
+
+	begin_group(o, "constraints", "fill=\"none\" stroke-width=\"1.25\"");
+	for (i = 0; i < doc->nobj; i++) {
+		const struct dm_object *ob = &doc->obj[i];
+
+		if (ob->kind != DM_OBJ_CURVE || ob->nrec == 0)
+			continue;
+		col = colour(i);
+		out_str(o, "<g id=\"constraints-");
+		out_long(o, i + 1);
+		out_str(o, "\">\n");
+		for (j = 0; j < ob->nrec; j++) {
+			record_mark(&ob->curve, before_curve(doc, i), &ob->rec[j], &m);
+			svg_pixel(v, m.a, a);
+			if (m.kind == MARK_PAIR) {
+				svg_pixel(v, m.b, b);
+				if (hypot(b[0] - a[0], b[1] - a[1]) > MARK_HALF)
+					draw_segment(o, "move", a, b, "#808080");
+				draw_square(o, a, col);
+				draw_circle(o, b, TARGET_R, "target", col, NULL);
+				seen |= SEEN_PAIR;
+			} else {
+				pixel_dir(v, m.b, b);
+				draw_arrow(o, m.kind == MARK_DERIV ? "deriv" : "force",
+				    a, b, ARROW_LEN, m.kind == MARK_DERIV ? col : "#404040");
+				seen |= m.kind == MARK_DERIV ? SEEN_DERIV : SEEN_FORCE;
+			}
+		}
+		out_str(o, "</g>\n");
+	}
+	out_str(o, "</g>\n");
+	return seen;
+}
+
+#define LEGEND_X	8.0
+#define LEGEND_Y	8.0
+#define LEGEND_LINE	16.0
+#define LEGEND_CHAR	7.0	/* an estimate of a character's width at 12 px */
+
+/* "curve 3" or "surface 3" for an object without a name. */
+static const char *
+object_label(const struct dm_doc *doc, int i, char *buf, size_t size)
+{
+	const struct dm_object *ob = &doc->obj[i];
+	const char *name = ob->kind == DM_OBJ_CURVE ? ob->curve.name : ob->surface.name;
+
+	if (name)
+		return name;
+	snprintf(buf, size, "%s %d", ob->kind == DM_OBJ_CURVE ? "curve" : "surface",
+	    i + 1);
+	return buf;
+}
+
+static void
+legend_text(struct dm_out *o, double y, const char *s)
+{
+	out_str(o, "<text");
+	put_attr(o, "x", LEGEND_X + 32);
+	put_attr(o, "y", y + 4);
+	out_char(o, '>');
+	put_text(o, s);
+	out_str(o, "</text>\n");
+}
+
+static void
+draw_legend(struct dm_out *o, const struct dm_doc *doc, int seen)
+{
+	static const char *const marks[] = { "before", "target", "derivative", "force" };
+	char buf[32];
+	static const double east[2] = { 1, 0 };
+	double y, a[2], b[2], width;
+	int i, rows = doc->nobj, chars = 0;
+
+	for (i = 0; i < doc->nobj; i++) {
+		int c = text_chars(object_label(doc, i, buf, sizeof buf));
+
+		if (c > chars)
+			chars = c;
+	}
+	rows += (seen & SEEN_PAIR ? 2 : 0) + (seen & SEEN_DERIV ? 1 : 0) +
+	    (seen & SEEN_FORCE ? 1 : 0);
+	if (rows == 0)
+		return;
+	if (chars < 10)
+		chars = 10;
+	width = 40 + LEGEND_CHAR * chars;
+	begin_group(o, "legend", "font-family=\"sans-serif\" font-size=\"12\" "
+	    "fill=\"#000000\"");
+	out_str(o, "<rect");
+	put_attr(o, "x", LEGEND_X);
+	put_attr(o, "y", LEGEND_Y);
+	put_attr(o, "width", width);
+	put_attr(o, "height", LEGEND_LINE * rows + 8);
+	out_str(o, " fill=\"#ffffff\" fill-opacity=\"0.85\" stroke=\"#c0c0c0\"/>\n");
+	y = LEGEND_Y + 4 + LEGEND_LINE / 2;
+	for (i = 0; i < doc->nobj; i++, y += LEGEND_LINE) {
+		a[0] = LEGEND_X + 6;
+		b[0] = LEGEND_X + 26;
+		a[1] = b[1] = y;
+		out_str(o, "<line");
+		put_attr(o, "x1", a[0]);
+		put_attr(o, "y1", a[1]);
+		put_attr(o, "x2", b[0]);
+		put_attr(o, "y2", b[1]);
+		out_str(o, " stroke=\"");
+		out_str(o, colour(i));
+		out_str(o, "\" stroke-width=\"2\"/>\n");
+		legend_text(o, y, object_label(doc, i, buf, sizeof buf));
+	}
+	a[0] = LEGEND_X + 16;
+	for (i = 0; i < 4; i++) {
+		if (!((i < 2 && (seen & SEEN_PAIR)) || (i == 2 && (seen & SEEN_DERIV)) ||
+		    (i == 3 && (seen & SEEN_FORCE))))
+			continue;
+		a[1] = b[1] = y;
+		b[0] = LEGEND_X + 6;
+		out_str(o, "<g fill=\"none\" stroke-width=\"1.25\">\n");
+		if (i == 0)
+			draw_square(o, a, "#000000");
+		else if (i == 1)
+			draw_circle(o, a, TARGET_R, "target", "#000000", NULL);
+		else
+			draw_arrow(o, i == 2 ? "deriv" : "force", b, east, 20,
+			    i == 2 ? "#000000" : "#404040");
+		out_str(o, "</g>\n");
+		legend_text(o, y, marks[i]);
+		y += LEGEND_LINE;
+	}
+	out_str(o, "</g>\n");
+}
+
+void
+svg_write(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v,
+    int layers)
+{
+	int seen = 0;
+
+	out_str(o, "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n");
+	out_str(o, "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"");
+	out_long(o, v->width);
+	out_str(o, "\" height=\"");
+	out_long(o, v->height);
+	out_str(o, "\" viewBox=\"0 0 ");
+	out_long(o, v->width);
+	out_char(o, ' ');
+	out_long(o, v->height);
+	out_str(o, "\">\n");
+	out_str(o, "<rect id=\"background\" x=\"0\" y=\"0\" width=\"100%\" "
+	    "height=\"100%\" fill=\"#ffffff\"/>\n");
+	if (layers & SVG_SURFACE)
+		draw_surfaces(o, doc, v);
+	if (layers & SVG_POLYGON)
+		draw_polygons(o, doc, v);
+	if (layers & SVG_CURVE)
+		draw_curves(o, doc, v);
+	if (layers & SVG_KNOTS)
+		draw_knots(o, doc, v);
+	if (layers & SVG_POINTS)
+		draw_points(o, doc, v);
+	if (layers & SVG_CONSTRAINTS)
+		seen = draw_constraints(o, doc, v);
+	if (layers & SVG_LEGEND)
+		draw_legend(o, doc, seen);
+	out_str(o, "</svg>\n");
+}

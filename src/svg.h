@@ -1,0 +1,81 @@
+/*
+ * svg.h - pictures of dm streams as SVG 1.1 (dmsvg(1)).
+ *
+ * The view is an orthographic projection.  From azimuth AZ and elevation
+ * EL (degrees) the screen axes in world coordinates are
+ *
+ *	r = (cos AZ, sin AZ, 0)				right
+ *	u = (-sin AZ sin EL, cos AZ sin EL, cos EL)	up
+ *	d = r x u = (sin AZ cos EL, -cos AZ cos EL, sin EL)	towards the eye
+ *
+ * so the default AZ = 0, EL = 90 looks down z with x right and y up, and
+ * AZ = 0, EL = 0 is the front view (x right, z up).  A world point p has
+ * view coordinates X = p.r, Y = p.u.  The window [x0, x1] x [y0, y1] of
+ * view coordinates is mapped into the picture of W x H pixels, centred,
+ * with one scale s for both axes:
+ *
+ *	px = W / 2 + s (X - (x0 + x1) / 2)
+ *	py = H / 2 - s (Y - (y0 + y1) / 2)
+ *	s  = min((W - 2m) / (x1 - x0), (H - 2m) / (y1 - y0))
+ *
+ * where the margin m is 0 for a window given with -b and 0.05 min(W, H)
+ * for the fitted window, the bounding box of what is drawn.
+ */
+#ifndef DM_SVG_H
+#define DM_SVG_H
+
+#include "err.h"
+#include "format.h"
+#include "out.h"
+
+/* Layers, in drawing order (later ones on top). */
+enum svg_layer {
+	SVG_SURFACE = 1 << 0,		/* iso-parameter wireframes */
+	SVG_POLYGON = 1 << 1,		/* control polygons and nets */
+	SVG_CURVE = 1 << 2,		/* the curves */
+	SVG_KNOTS = 1 << 3,		/* ticks at C(u_i) */
+	SVG_POINTS = 1 << 4,		/* control points */
+	SVG_CONSTRAINTS = 1 << 5,	/* constraint and force records */
+	SVG_LEGEND = 1 << 6		/* names and colours */
+};
+#define SVG_ALL_LAYERS		0x7f
+#define SVG_DEFAULT_LAYERS	(SVG_SURFACE | SVG_CURVE | SVG_CONSTRAINTS | SVG_LEGEND)
+
+#define SVG_MAXSIZE	20000	/* largest picture side, in pixels */
+
+struct svg_view {
+	double r[3], u[3], d[3];	/* right, up, towards the eye */
+	int width, height;		/* pixels */
+	double x0, y0, x1, y1;		/* window, view coordinates */
+	double margin;			/* m, pixels */
+	double scale;			/* s, pixels per unit */
+	int windowed;			/* the window was given: no fitting */
+};
+
+/*
+ * Parse a comma-separated list of layer names ("curve,polygon", or
+ * "all") into a mask.  -1 for an unknown name or an empty list.
+ */
+int svg_layers(const char *s, int *mask);
+
+/* The view of azimuth az, elevation el (degrees), no window yet. */
+void svg_view_init(struct svg_view *v, double az, double el, int width, int height);
+
+/* Use the window [x0, x1] x [y0, y1] (x0 < x1, y0 < y1) with no margin. */
+void svg_view_window(struct svg_view *v, double x0, double y0, double x1, double y1);
+
+/* World point to view coordinates (X, Y), and to pixels. */
+void svg_project(const struct svg_view *v, const double p[3], double xy[2]);
+void svg_pixel(const struct svg_view *v, const double p[3], double px[2]);
+
+/*
+ * Fit the window to the bounding box of what the layers draw of doc, with
+ * the margin (when no window was set with svg_view_window).
+ */
+void svg_fit(struct svg_view *v, const struct dm_doc *doc, int layers);
+
+/* Write the picture of doc. */
+void svg_write(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v,
+    int layers);
+
+#endif
