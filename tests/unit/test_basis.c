@@ -15,58 +15,14 @@
 
 #include "basis.h"
 #include "dmlimits.h"
+#include "refbasis.h"
 #include "tap.h"
 
-#define MAXKNOTS 80
+#define MAXKNOTS REF_MAXKNOTS
 #define EPS 2.220446049250313e-16
 
-/*
- * Reference: D[k][j][i] is the k-th derivative of N_{i,j} at u.  N_{i,0}
- * is 1 on span s only (the span chosen by ref_span, so that the right end
- * of the domain belongs to the last span, as the library promises), then
- * eq. 2.5 N_{i,j} = (u-u_i)/(u_{i+j}-u_i) N_{i,j-1}
- *                 + (u_{i+j+1}-u)/(u_{i+j+1}-u_{i+1}) N_{i+1,j-1},
- * and eq. 2.9 generalised, N^(k)_{i,j} = j (N^(k-1)_{i,j-1}/(u_{i+j}-u_i)
- *                 - N^(k-1)_{i+1,j-1}/(u_{i+j+1}-u_{i+1})), 0/0 := 0.
- */
-static double D[DM_MAXDEG + 1][DM_MAXDEG + 1][MAXKNOTS];
-
-static double
-quot(double a, double b)
-{
-	return b == 0.0 ? 0.0 : a / b;
-}
-
-/* The span by a linear scan: the last non-empty span starting at or before u. */
-static int
-ref_span(int n, int p, double u, const double *U)
-{
-	int i, s = -1;
-
-	for (i = p; i <= n - 1; i++)
-		if (U[i] < U[i + 1] && (U[i] <= u || s < 0))
-			s = i;
-	return s;
-}
-
-static void
-ref_basis(int n, int p, int kmax, double u, const double *U)
-{
-	int m = n + p, s = ref_span(n, p, u, U), i, j, k;
-
-	memset(D, 0, sizeof D);
-	for (i = 0; i < m; i++)
-		D[0][0][i] = i == s;
-	for (j = 1; j <= p; j++)
-		for (i = 0; i + j < m; i++)
-			D[0][j][i] = quot(u - U[i], U[i + j] - U[i]) * D[0][j - 1][i] +
-			    quot(U[i + j + 1] - u, U[i + j + 1] - U[i + 1]) * D[0][j - 1][i + 1];
-	for (k = 1; k <= kmax; k++)
-		for (j = 1; j <= p; j++)
-			for (i = 0; i + j < m; i++)
-				D[k][j][i] = j * (quot(D[k - 1][j - 1][i], U[i + j] - U[i]) -
-				    quot(D[k - 1][j - 1][i + 1], U[i + j + 1] - U[i + 1]));
-}
+/* The reference's table: R[k * n + i] = k-th derivative of N_{i,p}. */
+static double R[(DM_MAXDEG + 1) * REF_MAXKNOTS];
 
 static double
 binom(int n, int k)
@@ -77,44 +33,6 @@ binom(int n, int k)
 	for (i = 1; i <= k; i++)
 		r = r * (n - k + i) / i;
 	return r;
-}
-
-enum kind { CLAMPED, UNCLAMPED, REPEATED, MIXED };
-static const char *kind_name[] = { "clamped", "unclamped", "repeated interior", "mixed ends" };
-
-/*
- * A random knot vector of n + p + 1 knots for degree p: clamped (ends of
- * multiplicity p + 1), unclamped (all distinct), with repeated interior
- * knots (multiplicity up to p), or ends of multiplicity below p + 1.
- */
-static void
-make_knots(enum kind kind, int n, int p, double *U)
-{
-	int m = n + p, i, j, mult, endmult;
-	double a = rnd_in(-3, 3), len = rnd_in(0.5, 10), x;
-
-	if (kind == UNCLAMPED) {
-		x = a;
-		for (i = 0; i <= m; i++) {
-			U[i] = x;
-			x += rnd_in(0.05, 1.0) * len;
-		}
-		return;
-	}
-	endmult = kind == MIXED ? rnd_int(1, p + 1) : p + 1;
-	/* the ends: knots 0..p and n..m, clamped to the end value as asked */
-	for (i = 0; i <= p; i++) {
-		U[p - i] = i < endmult ? a : a - (i - endmult + 1) * 0.3;
-		U[n + i] = i < endmult ? a + len : a + len + (i - endmult + 1) * 0.3;
-	}
-	/* interior knots n - p - 1 of them, sorted, in runs */
-	x = a;
-	for (i = p + 1; i < n; i = j) {
-		x += (a + len - x) * rnd_in(0.05, 0.5);
-		mult = kind == REPEATED ? rnd_int(1, p) : 1;
-		for (j = i; j < n && j < i + mult; j++)
-			U[j] = x;
-	}
 }
 
 /* basis_funs/basis_ders against the reference at u, with tolerances. */
@@ -132,14 +50,14 @@ check_at(int n, int p, double u, const double *U, int kmax, double *worst_val,
 	}
 	basis_funs(s, u, p, U, N);
 	basis_ders(s, u, p, kmax, U, ders);
-	ref_basis(n, p, kmax, u, U);
+	ref_ders(n, p, kmax, u, U, R);
 	sum = 0.0;
 	for (j = 0; j <= p; j++) {
 		i = s - p + j;
 		/* non-negative, and u inside the support [u_i, u_{i+p+1}] */
 		if (!(N[j] >= 0.0) || u < U[i] || u > U[i + p + 1])
 			good = 0;
-		err = fabs(N[j] - D[0][p][i]);
+		err = fabs(N[j] - R[i]);
 		if (err > *worst_val)
 			*worst_val = err;
 		/* A2.2 and A2.3 give the same function values */
@@ -151,16 +69,16 @@ check_at(int n, int p, double u, const double *U, int kmax, double *worst_val,
 		good = 0;
 	/* local support: the reference is zero for every other function */
 	for (i = 0; i < n; i++)
-		if ((i < s - p || i > s) && D[0][p][i] != 0.0)
+		if ((i < s - p || i > s) && R[i] != 0.0)
 			good = 0;
 	for (k = 1; k <= kmax; k++) {
 		scale = 0.0;
 		for (j = 0; j <= p; j++)
-			if (fabs(D[k][p][s - p + j]) > scale)
-				scale = fabs(D[k][p][s - p + j]);
+			if (fabs(R[k * n + s - p + j]) > scale)
+				scale = fabs(R[k * n + s - p + j]);
 		sum = 0.0;
 		for (j = 0; j <= p; j++) {
-			double d = ders[k * (p + 1) + j], r = k <= p ? D[k][p][s - p + j] : 0.0;
+			double d = ders[k * (p + 1) + j], r = k <= p ? R[k * n + s - p + j] : 0.0;
 
 			sum += d;
 			err = scale > 0.0 ? fabs(d - r) / scale : fabs(d);
@@ -251,7 +169,7 @@ test_central_differences(void)
 			um = u - h;
 			basis_ders(s, up, p, p, U, dp);
 			basis_ders(s, um, p, p, U, dm);
-			ref_basis(n, p, p, u, U);
+			ref_ders(n, p, p, u, U, R);
 			for (k = 1; k <= p; k++) {
 				/*
 				 * Error of the central difference of f = N^(k-1):
@@ -268,8 +186,8 @@ test_central_differences(void)
 						sm = fabs(d0[(k - 1) * (p + 1) + j]);
 				for (j = 0; j <= p; j++) {
 					double cd = (dp[(k - 1) * (p + 1) + j] - dm[(k - 1) * (p + 1) + j]) / (up - um);
-					double f3 = k + 2 <= p ? fabs(D[k + 2][p][s - p + j]) : 0;
-					double f5 = k + 4 <= p ? fabs(D[k + 4][p][s - p + j]) : 0;
+					double f3 = k + 2 <= p ? fabs(R[(k + 2) * n + s - p + j]) : 0;
+					double f5 = k + 4 <= p ? fabs(R[(k + 4) * n + s - p + j]) : 0;
 					double e;
 
 					tol = 2 * (h * h / 6 * f3 + h * h * h * h / 120 * f5) + 4 * (p + 1) * EPS * sm / h;
