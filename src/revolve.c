@@ -67,7 +67,7 @@ int
 revolve_curve(const struct dm_curve *c, const double o[3], const double d[3],
     double degrees, struct dm_surface *s, struct dm_err *e)
 {
-	double t[3], len, arc, half, ca, sa, a[9], b[9], wa[9];
+	double t[3], len, arc, half, ca, sa, den, a[9], b[9], wa[9];
 	int narcs, nv, i, j, k;
 
 	if (revolve_check(o, d, degrees, e) < 0)
@@ -82,22 +82,23 @@ revolve_curve(const struct dm_curve *c, const double o[3], const double d[3],
 	arc = degrees / narcs;
 
 	/*
-	 * The unit arc: end points at k * arc with weight 1; the middle point
-	 * of each arc on the bisector at distance 1 / cos(arc / 2), where the
-	 * end tangents meet, with weight cos(arc / 2) (NURBS Book eq. 7.33).
+	 * The unit arc: end points e_j at j * arc with weight 1; the middle
+	 * point of each arc where the end tangents meet, on the bisector at
+	 * distance 1 / cos(arc / 2), that is (e_j + e_j+1) / (1 + cos arc),
+	 * with weight cos(arc / 2) (NURBS Book eq. 7.33).  Written so, a
+	 * quarter arc's corner is (1, 1) exactly.
 	 */
 	cos_sin_deg(arc / 2, &half, &sa);
+	cos_sin_deg(arc, &ca, &sa);
+	den = 1 + ca;
 	for (j = 0; j <= narcs; j++) {
-		cos_sin_deg(j * arc, &ca, &sa);
-		a[2 * j] = ca;
-		b[2 * j] = sa;
+		cos_sin_deg(j * arc, &a[2 * j], &b[2 * j]);
 		wa[2 * j] = 1;
-		if (j < narcs) {
-			cos_sin_deg((j + 0.5) * arc, &ca, &sa);
-			a[2 * j + 1] = ca / half;
-			b[2 * j + 1] = sa / half;
-			wa[2 * j + 1] = half;
-		}
+	}
+	for (j = 0; j < narcs; j++) {
+		a[2 * j + 1] = (a[2 * j] + a[2 * j + 2]) / den;
+		b[2 * j + 1] = (b[2 * j] + b[2 * j + 2]) / den;
+		wa[2 * j + 1] = half;
 	}
 
 	if (sweep_alloc(c, nv, 2, 1, s, e) < 0)

@@ -29,3 +29,58 @@ sweep_alloc(const struct dm_curve *c, int nv, int q, int rational,
 	s->line = c->line;
 	return 0;
 }
+
+int
+sweep_doc(const struct dm_doc *doc, sweep_fn fn, const void *arg,
+    struct dm_surface **out, int *nout, struct dm_err *e)
+{
+	struct dm_surface *s;
+	int i, n = 0;
+
+	*out = NULL;
+	*nout = 0;
+	if ((s = calloc((size_t)doc->nobj + 1, sizeof *s)) == NULL)
+		return dm_errf(e, doc->file, 0, "out of memory");
+	for (i = 0; i < doc->nobj; i++) {
+		const struct dm_object *ob = &doc->obj[i];
+
+		if (ob->kind != DM_OBJ_CURVE) {
+			sweep_free(s, n);
+			return dm_errf(e, ob->surface.file, ob->surface.line,
+			    "a surface cannot be swept: only curves can");
+		}
+		if (fn(&ob->curve, arg, &s[n], e) < 0) {
+			sweep_free(s, n);
+			return -1;
+		}
+		n++;
+	}
+	*out = s;
+	*nout = n;
+	return 0;
+}
+
+void
+sweep_free(struct dm_surface *s, int n)
+{
+	int i;
+
+	for (i = 0; i < n; i++)
+		surface_free(&s[i]);
+	free(s);
+}
+
+int
+sweep_write(const char *path, const struct dm_surface *s, int n,
+    struct dm_err *e)
+{
+	struct dm_out o;
+	int i;
+
+	if (out_open(&o, path, e) < 0)
+		return -1;
+	dm_write_header(&o);
+	for (i = 0; i < n; i++)
+		dm_write_surface(&o, &s[i]);
+	return out_close(&o, 1, e);
+}

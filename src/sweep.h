@@ -7,6 +7,7 @@
 
 #include "curve.h"
 #include "err.h"
+#include "format.h"
 #include "surface.h"
 
 /*
@@ -16,5 +17,23 @@
  */
 int sweep_alloc(const struct dm_curve *c, int nv, int q, int rational,
     struct dm_surface *s, struct dm_err *e);
+
+/* One sweep: revolve_curve or extrude_curve with its parameters in arg. */
+typedef int (*sweep_fn)(const struct dm_curve *c, const void *arg,
+    struct dm_surface *s, struct dm_err *e);
+
+/*
+ * Sweep every curve of doc, in order, into (*out)[0 .. *nout).  The
+ * constraint, force and stiffness records are dropped (dm(5): they mean
+ * nothing for a surface); a surface in the input is an error, named by
+ * its file and line.
+ */
+int sweep_doc(const struct dm_doc *doc, sweep_fn fn, const void *arg,
+    struct dm_surface **out, int *nout, struct dm_err *e);
+void sweep_free(struct dm_surface *s, int n);
+
+/* Write "dm 1" and the n surfaces to path (NULL or "-": standard output). */
+int sweep_write(const char *path, const struct dm_surface *s, int n,
+    struct dm_err *e);
 
 #endif

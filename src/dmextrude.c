@@ -1,0 +1,65 @@
+/*
+ * dmextrude - sweep curves along a vector into surfaces of extrusion,
+ * degree 1 in v (The NURBS Book sec. 8.3).
+ */
+#include <unistd.h>
+
+#include "cli.h"
+#include "extrude.h"
+#include "format.h"
+#include "sweep.h"
+
+static const char usage_text[] = "dmextrude -d DX,DY,DZ [-o FILE] [FILE]";
+
+static int
+extrude(const struct dm_curve *c, const void *arg, struct dm_surface *s,
+    struct dm_err *e)
+{
+	return extrude_curve(c, arg, s, e);
+}
+
+int
+main(int argc, char *argv[])
+{
+	struct dm_doc doc;
+	struct dm_surface *surf;
+	struct dm_err e;
+	const char *outpath = NULL;
+	double d[3];
+	int ch, nsurf, have_d = 0;
+
+	cli_init("dmextrude");
+	while ((ch = getopt(argc, argv, "d:o:h")) != -1) {
+		switch (ch) {
+		case 'd':
+			if (cli_doubles(optarg, 3, d) < 0)
+				cli_usage(usage_text,
+				    "-d wants three numbers DX,DY,DZ, not %s", optarg);
+			have_d = 1;
+			break;
+		case 'o':
+			outpath = optarg;
+			break;
+		default:
+			cli_usage(usage_text, NULL);
+		}
+	}
+	argc -= optind;
+	argv += optind;
+	if (!have_d)
+		cli_usage(usage_text, "-d is required");
+	if (argc > 1)
+		cli_usage(usage_text, "one input file at most");
+	if (extrude_check(d, &e) < 0)
+		cli_fail(&e);
+
+	if (dm_read_path(argc ? argv[0] : NULL, &doc, &e) < 0)
+		cli_fail(&e);
+	if (sweep_doc(&doc, extrude, d, &surf, &nsurf, &e) < 0)
+		cli_fail(&e);
+	if (sweep_write(outpath, surf, nsurf, &e) < 0)
+		cli_fail(&e);
+	sweep_free(surf, nsurf);
+	dm_doc_free(&doc);
+	return 0;
+}

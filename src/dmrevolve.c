@@ -1,0 +1,94 @@
+/*
+ * dmrevolve - sweep curves about an axis into exact NURBS surfaces of
+ * revolution (The NURBS Book A8.1).
+ */
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "format.h"
+#include "revolve.h"
+#include "sweep.h"
+
+static const char usage_text[] =
+    "dmrevolve [-a x|y|z | -A X,Y,Z,DX,DY,DZ] [-t DEGREES] [-o FILE] [FILE]";
+
+struct axis {
+	double o[3], d[3], degrees;
+};
+
+static void
+usage(const char *fmt, const char *arg)
+{
+	cli_usage(usage_text, fmt, arg);
+}
+
+static int
+revolve(const struct dm_curve *c, const void *arg, struct dm_surface *s,
+    struct dm_err *e)
+{
+	const struct axis *a = arg;
+
+	return revolve_curve(c, a->o, a->d, a->degrees, s, e);
+}
+
+int
+main(int argc, char *argv[])
+{
+	struct axis ax = {{0, 0, 0}, {0, 1, 0}, 360};
+	struct dm_doc doc;
+	struct dm_surface *surf;
+	struct dm_err e;
+	const char *outpath = NULL;
+	double v[6];
+	int ch, nsurf, axes = 0;
+
+	cli_init("dmrevolve");
+	while ((ch = getopt(argc, argv, "a:A:t:o:h")) != -1) {
+		switch (ch) {
+		case 'a':
+			if (strlen(optarg) != 1 || strchr("xyz", optarg[0]) == NULL)
+				usage("-a wants x, y or z, not %s", optarg);
+			memset(ax.o, 0, sizeof ax.o);
+			memset(ax.d, 0, sizeof ax.d);
+			ax.d[optarg[0] - 'x'] = 1;
+			axes++;
+			break;
+		case 'A':
+			if (cli_doubles(optarg, 6, v) < 0)
+				usage("-A wants six numbers X,Y,Z,DX,DY,DZ, not %s", optarg);
+			memcpy(ax.o, v, sizeof ax.o);
+			memcpy(ax.d, v + 3, sizeof ax.d);
+			axes++;
+			break;
+		case 't':
+			if (cli_double(optarg, &ax.degrees) < 0)
+				usage("-t wants an angle in degrees, not %s", optarg);
+			break;
+		case 'o':
+			outpath = optarg;
+			break;
+		default:
+			cli_usage(usage_text, NULL);
+		}
+	}
+	argc -= optind;
+	argv += optind;
+	if (axes > 1)
+		usage("%s", "give one axis: -a or -A, once");
+	if (argc > 1)
+		usage("%s", "one input file at most");
+	if (revolve_check(ax.o, ax.d, ax.degrees, &e) < 0)
+		cli_fail(&e);
+
+	if (dm_read_path(argc ? argv[0] : NULL, &doc, &e) < 0)
+		cli_fail(&e);
+	if (sweep_doc(&doc, revolve, &ax, &surf, &nsurf, &e) < 0)
+		cli_fail(&e);
+	if (sweep_write(outpath, surf, nsurf, &e) < 0)
+		cli_fail(&e);
+	sweep_free(surf, nsurf);
+	dm_doc_free(&doc);
+	return 0;
+}

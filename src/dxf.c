@@ -1,0 +1,893 @@
+/*
+ * dxf.c - DXF output: R12 (AC1009) with sampled POLYLINEs and polyface
+ * meshes, R2000 (AC1015) with exact SPLINEs (AutoCAD DXF Reference).
+ *
+ * The drawing is sampled and checked first (dxf_prepare), then written
+ * twice by one walk over it: a counting pass that only hands out the
+ * handles, so that $HANDSEED in the HEADER, which comes first, is known
+ * to exceed every handle, and the real pass.  One walk serves both DXF
+ * versions: the R2000 parts (handles, owners, subclass markers) are
+ * written only when d->r2000 is set.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "curve.h"
+#include "dxf.h"
+#include "surface.h"
+
+/* ---- sampling ---- */
+
+struct ptbuf {
+	double *p;
+	long n, cap;
+	long *budget;		/* points left for the whole drawing */
+};
+
+static int
+pt_push(struct ptbuf *b, const double x[3], struct dm_err *e)
+{
+	if (*b->budget <= 0)
+		return dm_errf(e, NULL, 0,
+		    "drawing needs more than %ld sampled points: ask for fewer (-n, -e)",
+		    DXF_MAXPOINTS);
+	if (b->n == b->cap) {
+		long cap = b->cap ? 2 * b->cap : 256;
+		double *p = realloc(b->p, sizeof(double) * 3 * (size_t)cap);
+
+		if (p == NULL)
+			return dm_errf(e, NULL, 0, "out of memory for %ld sampled points", cap);
+		b->p = p;
+		b->cap = cap;
+	}
+	memcpy(b->p + 3 * b->n, x, sizeof(double) * 3);
+	b->n++;
+	(*b->budget)--;
+	return 0;
+}
+
+/*
+ * The parameters that split each non-empty knot span of [U_p, U_n] into
+ * per equal parts, the end of the domain last: per * spans + 1 values.
+ */
+static int
+span_params(const double *U, int n, int p, long per, long budget, double **t,
+    long *nt, struct dm_err *e)
+{
+	long spans = 0, k = 0, j;
+	int s;
+
+	for (s = p; s < n; s++)
+		if (U[s] < U[s + 1])
+			spans++;
+	if (per > (budget - 1) / spans)
+		return dm_errf(e, NULL, 0,
+		    "%ld knot spans of %ld points each exceed %ld sampled points: ask for fewer (-n)",
+		    spans, per, DXF_MAXPOINTS);
+	*nt = per * spans + 1;
+	if ((*t = malloc(sizeof(double) * (size_t)*nt)) == NULL)
+		return dm_errf(e, NULL, 0, "out of memory for %ld parameters", *nt);
+	for (s = p; s < n; s++)
+		if (U[s] < U[s + 1])
+			for (j = 0; j < per; j++)
+				(*t)[k++] = U[s] + (U[s + 1] - U[s]) * (double)j / (double)per;
+	(*t)[k] = U[n];
+	return 0;
+}
+
+/* Distance of x from the segment ab. */
+static double
+seg_dist(const double x[3], const double a[3], const double b[3])
+{
+	double ab[3], ax[3], l2 = 0, s = 0, d = 0;
+	int k;
+
+	for (k = 0; k < 3; k++) {
+		ab[k] = b[k] - a[k];
+		ax[k] = x[k] - a[k];
+		l2 += ab[k] * ab[k];
+		s += ab[k] * ax[k];
+	}
+	s = l2 > 0 ? fmin(1, fmax(0, s / l2)) : 0;
+	for (k = 0; k < 3; k++)
+		d += (ax[k] - s * ab[k]) * (ax[k] - s * ab[k]);
+	return sqrt(d);
+}
+
+/*
+ * Chord-height refinement of [t0, t1] (-e): the chord stands when the
+ * curve at its quarter points is within tol of it, else it is halved, at
+ * most DXF_MAXREFINE times.  Pushes the points after p0, p1 last.  The
+ * quarter points, not the middle alone, catch an S-shaped piece whose
+ * middle happens to lie on the chord.
+ */
+static int
+refine(const struct dm_curve *c, double t0, const double p0[3], double t1,
+    const double p1[3], double tol, int depth, struct ptbuf *b, struct dm_err *e)
+{
+	double q[3][3], worst = 0;
+	int k;
+
+	for (k = 0; k < 3; k++) {
+		curve_point(c, t0 + (t1 - t0) * (k + 1) / 4, q[k]);
+		worst = fmax(worst, seg_dist(q[k], p0, p1));
+	}
+	if (worst > tol && depth < DXF_MAXREFINE) {
+		double tm = t0 + (t1 - t0) / 2;
+
+		return refine(c, t0, p0, tm, q[1], tol, depth + 1, b, e) < 0 ||
+		    refine(c, tm, q[1], t1, p1, tol, depth + 1, b, e) < 0 ? -1 : 0;
+	}
+	return pt_push(b, p1, e);
+}
+
+static int
+sample_curve(const struct dm_curve *c, const struct dxf_opts *opt,
+    struct ptbuf *b, struct dm_err *e)
+{
+	double *t, x[3], y[3];
+	long nt, i;
+	/* first pieces per span before refining: one per degree */
+	long per = opt->tol > 0 ? c->p : opt->ncurve;
+
+	if (span_params(c->U, c->n, c->p, per, *b->budget, &t, &nt, e) < 0)
+		return -1;
+	curve_point(c, t[0], x);
+	if (pt_push(b, x, e) < 0)
+		goto fail;
+	for (i = 1; i < nt; i++) {
+		curve_point(c, t[i], y);
+		if (opt->tol > 0) {
+			if (refine(c, t[i - 1], x, t[i], y, opt->tol, 0, b, e) < 0)
+				goto fail;
+		} else if (pt_push(b, y, e) < 0)
+			goto fail;
+		memcpy(x, y, sizeof x);
+	}
+	free(t);
+	return 0;
+fail:
+	free(t);
+	return -1;
+}
+
+static int
+sample_surface(const struct dm_surface *s, const struct dxf_opts *opt,
+    struct dxf_item *it, struct ptbuf *b, struct dm_err *e)
+{
+	double *tu = NULL, *tv = NULL, x[3];
+	long nu, nv, i, j;
+	int rc = -1;
+
+	if (span_params(s->U, s->nu, s->p, opt->nu, *b->budget, &tu, &nu, e) < 0 ||
+	    span_params(s->V, s->nv, s->q, opt->nv, *b->budget, &tv, &nv, e) < 0)
+		goto done;
+	if (nu * nv > *b->budget) {
+		dm_errf(e, NULL, 0,
+		    "a grid of %ld x %ld points exceeds %ld sampled points: ask for fewer (-n)",
+		    nu, nv, DXF_MAXPOINTS);
+		goto done;
+	}
+	if (!opt->faces && (nu * nv > DXF_MAXMESH || (nu - 1) * (nv - 1) > DXF_MAXMESH)) {
+		dm_errf(e, NULL, 0,
+		    "a polyface mesh of %ld x %ld vertices exceeds DXF's %d: ask for fewer (-n) or 3DFACEs (-f)",
+		    nu, nv, DXF_MAXMESH);
+		goto done;
+	}
+	for (i = 0; i < nu; i++)
+		for (j = 0; j < nv; j++) {
+			surface_point(s, tu[i], tv[j], x);
+			if (pt_push(b, x, e) < 0)
+				goto done;
+		}
+	it->rows = nu;
+	it->cols = nv;
+	rc = 0;
+done:
+	free(tu);
+	free(tv);
+	return rc;
+}
+
+/*
+ * SPLINE flags (group 70): 4 rational; 8 planar, with the plane's normal,
+ * when the control points lie in a plane (then so does the curve); 16
+ * linear when they lie on a line; 1 closed when the ends meet.
+ */
+static void
+spline_flags(const struct dm_curve *c, struct dxf_item *it)
+{
+	const double *P = c->P, *a = NULL, *b = NULL;
+	double ext = 0, best = 0, u[3], v[3], nrm[3], len, eps, ends[2][3];
+	int i, k, flags = c->rational ? 4 : 0, big;
+
+	for (i = 1; i < c->n; i++) {
+		double d = 0;
+
+		for (k = 0; k < 3; k++)
+			d += (P[4 * i + k] - P[k]) * (P[4 * i + k] - P[k]);
+		if (d > ext) {
+			ext = d;
+			a = P + 4 * i;
+		}
+	}
+	ext = sqrt(ext);
+	big = 0;
+	eps = 1e-12 * ext;
+	nrm[0] = nrm[1] = 0;
+	nrm[2] = 1;
+	if (a != NULL) {
+		for (k = 0; k < 3; k++)
+			u[k] = a[k] - P[k];
+		for (i = 1; i < c->n; i++) {
+			double d = seg_dist(P + 4 * i, P, a);
+
+			if (d > best) {
+				best = d;
+				b = P + 4 * i;
+			}
+		}
+		if (b == NULL || best <= eps) {
+			/*
+			 * linear: the normal is the coordinate axis least along
+			 * the line (z on a tie), made perpendicular to it
+			 */
+			double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2], dz;
+
+			flags |= 16;
+			for (k = 1; k < 3; k++)
+				if (fabs(u[k]) <= fabs(u[big]))
+					big = k;
+			dz = u[big] / uu;
+			for (k = 0; k < 3; k++)
+				nrm[k] = (k == big) - dz * u[k];
+		} else {
+			for (k = 0; k < 3; k++)
+				v[k] = b[k] - P[k];
+			nrm[0] = u[1] * v[2] - u[2] * v[1];
+			nrm[1] = u[2] * v[0] - u[0] * v[2];
+			nrm[2] = u[0] * v[1] - u[1] * v[0];
+		}
+		len = sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+		for (k = 0; k < 3; k++)
+			nrm[k] /= len;
+		/* the sign that makes the largest component positive */
+		for (big = 0, k = 1; k < 3; k++)
+			if (fabs(nrm[k]) > fabs(nrm[big]))
+				big = k;
+		if (nrm[big] < 0)
+			for (k = 0; k < 3; k++)
+				nrm[k] = -nrm[k];
+		for (k = 0; k < 3; k++)
+			if (nrm[k] == 0)
+				nrm[k] = 0;	/* no -0 */
+		flags |= 8;
+		if (!(flags & 16))
+			for (i = 0; i < c->n; i++) {
+				double d = 0;
+
+				for (k = 0; k < 3; k++)
+					d += (P[4 * i + k] - P[k]) * nrm[k];
+				if (fabs(d) > eps) {
+					flags &= ~8;
+					break;
+				}
+			}
+	} else
+		flags |= 8 | 16;	/* all control points coincide */
+	curve_point(c, curve_tmin(c), ends[0]);
+	curve_point(c, curve_tmax(c), ends[1]);
+	if (ext > 0 && seg_dist(ends[0], ends[1], ends[1]) <= eps)
+		flags |= 1;
+	it->flags = flags;
+	memcpy(it->normal, nrm, sizeof nrm);
+}
+
+void
+dxf_layer_name(const char *name, char out[DXF_MAXLAYER + 1])
+{
+	size_t i;
+
+	if (name == NULL || *name == '\0') {
+		strcpy(out, "0");
+		return;
+	}
+	for (i = 0; name[i] != '\0' && i < DXF_MAXLAYER; i++) {
+		int ch = (unsigned char)name[i];
+
+		if (ch >= 'a' && ch <= 'z')
+			ch -= 'a' - 'A';
+		else if (!((ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
+		    ch == '$' || ch == '-' || ch == '_'))
+			ch = '_';
+		out[i] = (char)ch;
+	}
+	out[i] = '\0';
+}
+
+static int
+layer_cmp(const void *a, const void *b)
+{
+	return strcmp(a, b);
+}
+
+static void
+extend(struct dxf_drawing *d, const double *x, int *first)
+{
+	int k;
+
+	for (k = 0; k < 3; k++) {
+		if (*first || x[k] < d->lo[k])
+			d->lo[k] = x[k];
+		if (*first || x[k] > d->hi[k])
+			d->hi[k] = x[k];
+	}
+	*first = 0;
+}
+
+int
+dxf_prepare(const struct dm_doc *doc, const struct dxf_opts *opt,
+    struct dxf_drawing *d, struct dm_err *e)
+{
+	long budget = DXF_MAXPOINTS, i, k;
+	int first = 1, j;
+
+	memset(d, 0, sizeof *d);
+	d->r2000 = opt->spline;
+	d->faces = opt->faces;
+	d->item = calloc((size_t)doc->nobj + 1, sizeof *d->item);
+	d->layer = calloc((size_t)doc->nobj + 1, sizeof *d->layer);
+	if (d->item == NULL || d->layer == NULL) {
+		dxf_free(d);
+		return dm_errf(e, doc->file, 0, "out of memory");
+	}
+	for (j = 0; j < doc->nobj; j++) {
+		const struct dm_object *ob = &doc->obj[j];
+		struct dxf_item *it = &d->item[j];
+		struct ptbuf b = {NULL, 0, 0, &budget};
+		const char *file;
+		long line;
+		int rc;
+
+		if (ob->kind == DM_OBJ_CURVE) {
+			file = ob->curve.file;
+			line = ob->curve.line;
+			dxf_layer_name(ob->curve.name, it->layer);
+			if (opt->spline) {
+				it->kind = DXF_SPLINE;
+				it->curve = &ob->curve;
+				spline_flags(&ob->curve, it);
+				for (i = 0; i < ob->curve.n; i++)
+					extend(d, ob->curve.P + 4 * i, &first);
+				rc = 0;
+			} else {
+				it->kind = DXF_POLYLINE;
+				rc = sample_curve(&ob->curve, opt, &b, e);
+			}
+		} else {
+			file = ob->surface.file;
+			line = ob->surface.line;
+			dxf_layer_name(ob->surface.name, it->layer);
+			it->kind = DXF_MESH;
+			rc = sample_surface(&ob->surface, opt, it, &b, e);
+		}
+		it->pts = b.p;
+		it->npts = b.n;
+		d->nitem++;
+		if (rc < 0) {
+			dxf_free(d);
+			if (e != NULL) {
+				e->file = file;
+				e->line = line;
+			}
+			return -1;
+		}
+		for (i = 0; i < it->npts; i++)
+			extend(d, it->pts + 3 * i, &first);
+	}
+	/* the layer table: "0", then the other names sorted, once each */
+	for (j = 0; j < d->nitem; j++)
+		memcpy(d->layer[j + 1], d->item[j].layer, sizeof d->layer[0]);
+	strcpy(d->layer[0], "0");
+	qsort(d->layer + 1, (size_t)d->nitem, sizeof d->layer[0], layer_cmp);
+	for (d->nlayer = 1, k = 1; k <= d->nitem; k++)
+		if (strcmp(d->layer[k], "0") != 0 &&
+		    strcmp(d->layer[k], d->layer[d->nlayer - 1]) != 0)
+			memcpy(d->layer[d->nlayer++], d->layer[k], sizeof d->layer[0]);
+	return 0;
+}
+
+void
+dxf_free(struct dxf_drawing *d)
+{
+	int j;
+
+	if (d->item != NULL)
+		for (j = 0; j < d->nitem; j++)
+			free(d->item[j].pts);
+	free(d->item);
+	free(d->layer);
+	memset(d, 0, sizeof *d);
+}
+
+/* ---- writing ---- */
+
+/* Handles of the fixed parts of an R2000 drawing; the rest count up. */
+enum {
+	H_ROOT = 1, H_GROUP,
+	H_VPORT_T, H_LTYPE_T, H_LAYER_T, H_STYLE_T, H_VIEW_T, H_UCS_T,
+	H_APPID_T, H_DIMSTYLE_T, H_BR_T,
+	H_VPORT, H_BYBLOCK, H_BYLAYER, H_CONTINUOUS, H_STYLE, H_APPID,
+	H_DIMSTYLE, H_BR_MODEL, H_BR_PAPER,
+	H_BLOCK_MODEL, H_ENDBLK_MODEL, H_BLOCK_PAPER, H_ENDBLK_PAPER,
+	H_FIRST
+};
+
+struct w {
+	struct dm_out *o;	/* NULL: the counting pass */
+	const struct dxf_drawing *d;
+	unsigned long next;	/* next free handle */
+	unsigned long seed;	/* $HANDSEED, from the counting pass */
+};
+
+static void
+g_code(struct w *w, int code)
+{
+	char buf[16];
+
+	snprintf(buf, sizeof buf, "%3d\n", code);
+	out_str(w->o, buf);
+}
+
+static void
+g_str(struct w *w, int code, const char *s)
+{
+	if (w->o == NULL)
+		return;
+	g_code(w, code);
+	out_str(w->o, s);
+	out_char(w->o, '\n');
+}
+
+static void
+g_int(struct w *w, int code, long v)
+{
+	if (w->o == NULL)
+		return;
+	g_code(w, code);
+	out_long(w->o, v);
+	out_char(w->o, '\n');
+}
+
+static void
+g_num(struct w *w, int code, double x)
+{
+	if (w->o == NULL)
+		return;
+	g_code(w, code);
+	out_num(w->o, x);
+	out_char(w->o, '\n');
+}
+
+static void
+g_hex(struct w *w, int code, unsigned long h)
+{
+	char buf[24];
+
+	if (w->o == NULL)
+		return;
+	snprintf(buf, sizeof buf, "%lX", h);
+	g_str(w, code, buf);
+}
+
+/* A point: groups code, code + 10, code + 20. */
+static void
+g_pt(struct w *w, int code, const double x[3])
+{
+	g_num(w, code, x[0]);
+	g_num(w, code + 10, x[1]);
+	g_num(w, code + 20, x[2]);
+}
+
+static void
+g_pt2(struct w *w, int code, double x, double y)
+{
+	g_num(w, code, x);
+	g_num(w, code + 10, y);
+}
+
+static const double origin[3] = {0, 0, 0};
+
+static void
+section(struct w *w, const char *name)
+{
+	g_str(w, 0, "SECTION");
+	g_str(w, 2, name);
+}
+
+static void
+header_var(struct w *w, const char *name)
+{
+	g_str(w, 9, name);
+}
+
+static void
+write_header(struct w *w)
+{
+	const struct dxf_drawing *d = w->d;
+
+	section(w, "HEADER");
+	header_var(w, "$ACADVER");
+	g_str(w, 1, d->r2000 ? "AC1015" : "AC1009");
+	header_var(w, "$DWGCODEPAGE");
+	g_str(w, 3, "ANSI_1252");
+	header_var(w, "$INSBASE");
+	g_pt(w, 10, origin);
+	header_var(w, "$EXTMIN");
+	g_pt(w, 10, d->lo);
+	header_var(w, "$EXTMAX");
+	g_pt(w, 10, d->hi);
+	if (d->r2000) {
+		header_var(w, "$HANDSEED");
+		g_hex(w, 5, w->seed);
+	}
+	g_str(w, 0, "ENDSEC");
+}
+
+/* A table head; R2000 adds its handle, owner 0 and subclass. */
+static void
+table(struct w *w, const char *name, unsigned long h, long count)
+{
+	g_str(w, 0, "TABLE");
+	g_str(w, 2, name);
+	if (w->d->r2000) {
+		g_hex(w, 5, h);
+		g_hex(w, 330, 0);
+		g_str(w, 100, "AcDbSymbolTable");
+	}
+	g_int(w, 70, count);
+	if (w->d->r2000 && strcmp(name, "DIMSTYLE") == 0)
+		g_str(w, 100, "AcDbDimStyleTable");
+}
+
+/* A table record: R2000 adds handle (105 for DIMSTYLE), owner, subclasses. */
+static void
+record(struct w *w, const char *type, unsigned long h, unsigned long owner,
+    const char *subclass, const char *name)
+{
+	g_str(w, 0, type);
+	if (w->d->r2000) {
+		g_hex(w, strcmp(type, "DIMSTYLE") == 0 ? 105 : 5, h);
+		g_hex(w, 330, owner);
+		g_str(w, 100, "AcDbSymbolTableRecord");
+		g_str(w, 100, subclass);
+	}
+	g_str(w, 2, name);
+	g_int(w, 70, 0);
+}
+
+static void
+write_tables(struct w *w)
+{
+	const struct dxf_drawing *d = w->d;
+	double ctr[3], size = 0;
+	int k, r2000 = d->r2000;
+
+	for (k = 0; k < 3; k++) {
+		ctr[k] = (d->lo[k] + d->hi[k]) / 2;
+		size = fmax(size, d->hi[k] - d->lo[k]);
+	}
+	if (!(size > 0))
+		size = 1;
+	section(w, "TABLES");
+
+	/* the active viewport: a plan view of the extents, centred on them */
+	table(w, "VPORT", H_VPORT_T, 1);
+	record(w, "VPORT", H_VPORT, H_VPORT_T, "AcDbViewportTableRecord", "*ACTIVE");
+	g_pt2(w, 10, 0, 0);
+	g_pt2(w, 11, 1, 1);
+	g_pt2(w, 12, 0, 0);		/* view centre in DCS: the target */
+	g_pt2(w, 13, 0, 0);
+	g_pt2(w, 14, 1, 1);
+	g_pt2(w, 15, 1, 1);
+	g_num(w, 16, 0);
+	g_num(w, 26, 0);
+	g_num(w, 36, 1);
+	g_pt(w, 17, ctr);
+	g_num(w, 40, 1.25 * size);
+	g_num(w, 41, 1.5);
+	g_num(w, 42, 50);
+	g_num(w, 43, 0);
+	g_num(w, 44, 0);
+	g_num(w, 50, 0);
+	g_num(w, 51, 0);
+	g_int(w, 71, 0);
+	g_int(w, 72, 1000);
+	g_int(w, 73, 1);
+	g_int(w, 74, 3);
+	g_int(w, 75, 0);
+	g_int(w, 76, 0);
+	g_int(w, 77, 0);
+	g_int(w, 78, 0);
+	g_str(w, 0, "ENDTAB");
+
+	table(w, "LTYPE", H_LTYPE_T, r2000 ? 3 : 1);
+	for (k = r2000 ? 0 : 2; k < 3; k++) {
+		static const char *names[3] = {"ByBlock", "ByLayer", "Continuous"};
+
+		record(w, "LTYPE", H_BYBLOCK + k, H_LTYPE_T, "AcDbLinetypeTableRecord", names[k]);
+		g_str(w, 3, k == 2 ? "Solid line" : "");
+		g_int(w, 72, 65);
+		g_int(w, 73, 0);
+		g_num(w, 40, 0);
+	}
+	g_str(w, 0, "ENDTAB");
+
+	table(w, "LAYER", H_LAYER_T, d->nlayer);
+	for (k = 0; k < d->nlayer; k++) {
+		record(w, "LAYER", w->next++, H_LAYER_T, "AcDbLayerTableRecord", d->layer[k]);
+		g_int(w, 62, 7);
+		g_str(w, 6, "Continuous");
+	}
+	g_str(w, 0, "ENDTAB");
+
+	table(w, "STYLE", H_STYLE_T, 1);
+	record(w, "STYLE", H_STYLE, H_STYLE_T, "AcDbTextStyleTableRecord", "Standard");
+	g_num(w, 40, 0);
+	g_num(w, 41, 1);
+	g_num(w, 50, 0);
+	g_int(w, 71, 0);
+	g_num(w, 42, 2.5);
+	g_str(w, 3, "txt");
+	g_str(w, 4, "");
+	g_str(w, 0, "ENDTAB");
+
+	table(w, "VIEW", H_VIEW_T, 0);
+	g_str(w, 0, "ENDTAB");
+	table(w, "UCS", H_UCS_T, 0);
+	g_str(w, 0, "ENDTAB");
+
+	table(w, "APPID", H_APPID_T, 1);
+	record(w, "APPID", H_APPID, H_APPID_T, "AcDbRegAppTableRecord", "ACAD");
+	g_str(w, 0, "ENDTAB");
+
+	table(w, "DIMSTYLE", H_DIMSTYLE_T, 1);
+	record(w, "DIMSTYLE", H_DIMSTYLE, H_DIMSTYLE_T, "AcDbDimStyleTableRecord", "Standard");
+	g_str(w, 0, "ENDTAB");
+
+	if (r2000) {
+		table(w, "BLOCK_RECORD", H_BR_T, 2);
+		record(w, "BLOCK_RECORD", H_BR_MODEL, H_BR_T, "AcDbBlockTableRecord", "*Model_Space");
+		record(w, "BLOCK_RECORD", H_BR_PAPER, H_BR_T, "AcDbBlockTableRecord", "*Paper_Space");
+		g_str(w, 0, "ENDTAB");
+	}
+	g_str(w, 0, "ENDSEC");
+}
+
+/*
+ * The start of an entity; R2000 adds a handle, the owner and the
+ * AcDbEntity subclass (and the paper space flag 67 for that block).
+ * Returns the handle (0 in R12).
+ */
+static unsigned long
+entity(struct w *w, const char *type, const char *layer, unsigned long owner,
+    int paper)
+{
+	unsigned long h = 0;
+
+	g_str(w, 0, type);
+	if (w->d->r2000) {
+		h = w->next++;
+		g_hex(w, 5, h);
+		g_hex(w, 330, owner);
+		g_str(w, 100, "AcDbEntity");
+		if (paper)
+			g_int(w, 67, 1);
+	}
+	g_str(w, 8, layer);
+	return h;
+}
+
+static void
+subclass(struct w *w, const char *name)
+{
+	if (w->d->r2000)
+		g_str(w, 100, name);
+}
+
+static void
+write_blocks(struct w *w)
+{
+	static const char *names[2] = {"*Model_Space", "*Paper_Space"};
+	int k;
+
+	section(w, "BLOCKS");
+	if (w->d->r2000)
+		for (k = 0; k < 2; k++) {
+			unsigned long br = k ? H_BR_PAPER : H_BR_MODEL;
+			unsigned long save = w->next;
+
+			/* the blocks' handles are fixed, not counted */
+			w->next = k ? H_BLOCK_PAPER : H_BLOCK_MODEL;
+			entity(w, "BLOCK", "0", br, k);
+			subclass(w, "AcDbBlockBegin");
+			g_str(w, 2, names[k]);
+			g_int(w, 70, 0);
+			g_pt(w, 10, origin);
+			g_str(w, 3, names[k]);
+			g_str(w, 1, "");
+			entity(w, "ENDBLK", "0", br, k);
+			subclass(w, "AcDbBlockEnd");
+			w->next = save;
+		}
+	g_str(w, 0, "ENDSEC");
+}
+
+static void
+seqend(struct w *w, const char *layer, unsigned long owner)
+{
+	entity(w, "SEQEND", layer, owner, 0);
+}
+
+static void
+write_polyline(struct w *w, const struct dxf_item *it)
+{
+	unsigned long h;
+	long i;
+
+	h = entity(w, "POLYLINE", it->layer, H_BR_MODEL, 0);
+	subclass(w, "AcDb3dPolyline");
+	g_int(w, 66, 1);
+	g_pt(w, 10, origin);
+	g_int(w, 70, 8);
+	for (i = 0; i < it->npts; i++) {
+		entity(w, "VERTEX", it->layer, h, 0);
+		subclass(w, "AcDbVertex");
+		subclass(w, "AcDb3dPolylineVertex");
+		g_pt(w, 10, it->pts + 3 * i);
+		g_int(w, 70, 32);
+	}
+	seqend(w, it->layer, h);
+}
+
+static void
+write_mesh(struct w *w, const struct dxf_item *it)
+{
+	long i, j, nf = (it->rows - 1) * (it->cols - 1), cols = it->cols;
+	unsigned long h = 0;
+
+	if (!w->d->faces) {
+		/* polyface mesh: the grid's vertices, then one face per cell */
+		h = entity(w, "POLYLINE", it->layer, H_BR_MODEL, 0);
+		subclass(w, "AcDbPolyFaceMesh");
+		g_int(w, 66, 1);
+		g_pt(w, 10, origin);
+		g_int(w, 70, 64);
+		g_int(w, 71, it->npts);
+		g_int(w, 72, nf);
+		for (i = 0; i < it->npts; i++) {
+			entity(w, "VERTEX", it->layer, h, 0);
+			subclass(w, "AcDbVertex");
+			subclass(w, "AcDbPolyFaceMeshVertex");
+			g_pt(w, 10, it->pts + 3 * i);
+			g_int(w, 70, 192);
+		}
+	}
+	for (i = 0; i + 1 < it->rows; i++)
+		for (j = 0; j + 1 < cols; j++) {
+			long c[4] = { i * cols + j, (i + 1) * cols + j,
+			    (i + 1) * cols + j + 1, i * cols + j + 1 };
+			int k;
+
+			if (w->d->faces) {
+				entity(w, "3DFACE", it->layer, H_BR_MODEL, 0);
+				subclass(w, "AcDbFace");
+				for (k = 0; k < 4; k++)
+					g_pt(w, 10 + k, it->pts + 3 * c[k]);
+				continue;
+			}
+			entity(w, "VERTEX", it->layer, h, 0);
+			subclass(w, "AcDbFaceRecord");
+			g_pt(w, 10, origin);
+			g_int(w, 70, 128);
+			for (k = 0; k < 4; k++)
+				g_int(w, 71 + k, c[k] + 1);
+		}
+	if (!w->d->faces)
+		seqend(w, it->layer, h);
+}
+
+static void
+write_spline(struct w *w, const struct dxf_item *it)
+{
+	const struct dm_curve *c = it->curve;
+	int i;
+
+	entity(w, "SPLINE", it->layer, H_BR_MODEL, 0);
+	g_str(w, 100, "AcDbSpline");
+	if (it->flags & 8)
+		g_pt(w, 210, it->normal);
+	g_int(w, 70, it->flags);
+	g_int(w, 71, c->p);
+	g_int(w, 72, c->n + c->p + 1);
+	g_int(w, 73, c->n);
+	g_int(w, 74, 0);
+	g_num(w, 42, 1e-10);
+	g_num(w, 43, 1e-10);
+	for (i = 0; i < c->n + c->p + 1; i++)
+		g_num(w, 40, c->U[i]);
+	if (c->rational)
+		for (i = 0; i < c->n; i++)
+			g_num(w, 41, c->P[4 * i + 3]);
+	for (i = 0; i < c->n; i++)
+		g_pt(w, 10, c->P + 4 * i);
+}
+
+static void
+write_entities(struct w *w)
+{
+	int j;
+
+	section(w, "ENTITIES");
+	for (j = 0; j < w->d->nitem; j++) {
+		const struct dxf_item *it = &w->d->item[j];
+
+		if (it->kind == DXF_SPLINE)
+			write_spline(w, it);
+		else if (it->kind == DXF_POLYLINE)
+			write_polyline(w, it);
+		else
+			write_mesh(w, it);
+	}
+	g_str(w, 0, "ENDSEC");
+}
+
+/* The root dictionary with the (empty) group dictionary, as R2000 needs. */
+static void
+write_objects(struct w *w)
+{
+	section(w, "OBJECTS");
+	g_str(w, 0, "DICTIONARY");
+	g_hex(w, 5, H_ROOT);
+	g_hex(w, 330, 0);
+	g_str(w, 100, "AcDbDictionary");
+	g_int(w, 281, 1);
+	g_str(w, 3, "ACAD_GROUP");
+	g_hex(w, 350, H_GROUP);
+	g_str(w, 0, "DICTIONARY");
+	g_hex(w, 5, H_GROUP);
+	g_hex(w, 330, H_ROOT);
+	g_str(w, 100, "AcDbDictionary");
+	g_int(w, 281, 1);
+	g_str(w, 0, "ENDSEC");
+}
+
+static void
+walk(struct w *w)
+{
+	w->next = H_FIRST;
+	write_header(w);
+	if (w->d->r2000) {
+		section(w, "CLASSES");
+		g_str(w, 0, "ENDSEC");
+	}
+	write_tables(w);
+	write_blocks(w);
+	write_entities(w);
+	if (w->d->r2000)
+		write_objects(w);
+	g_str(w, 0, "EOF");
+}
+
+void
+dxf_write(struct dm_out *o, const struct dxf_drawing *d)
+{
+	struct w w = {NULL, d, 0, 0};
+
+	walk(&w);		/* count the handles */
+	w.seed = w.next;
+	w.o = o;
+	walk(&w);
+}
