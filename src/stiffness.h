@@ -13,6 +13,10 @@
 #ifndef DM_STIFFNESS_H
 #define DM_STIFFNESS_H
 
+/* The default stiffnesses of dmstiff and dmsolve (-a, -b). */
+#define DM_ALPHA	1.0
+#define DM_BETA		1.0
+
 /*
  * The m-point Gauss-Legendre rule on [-1, 1], 1 <= m <= DM_MAXDEG + 1:
  * nodes x (ascending) and weights w, by Newton's method on the Legendre

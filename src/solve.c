@@ -1,0 +1,795 @@
+/*
+ * solve.c - direct manipulation by energy minimisation, penalty and exact
+ * (Lagrange) constraints, absolute and rest formulations, B-spline and
+ * NURBS curves through the same 4D homogeneous machinery (see solve.h).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "band.h"
+#include "basis.h"
+#include "curve.h"
+#include "dmlimits.h"
+#include "solve.h"
+#include "stiffness.h"
+
+/* Sweeps of the rational derivative iteration before it is a failure. */
+#define MAXITER	100
+
+/* One constraint row: the order-k basis derivatives at T, N[first..first+p]. */
+struct row {
+	int first;
+	double v[DM_MAXDEG + 1];
+	double norm2;		/* |B_k|^2 */
+	double rho;		/* augmentation, scaled to K: mean(diag K) / |B_k|^2 */
+	double a;		/* penalty number (penalty mode) */
+};
+
+struct sys {
+	int n, p, m, exact;
+	const double *S0;	/* K, plus gamma M in rest mode */
+	double *H;		/* the system matrix, upper band */
+	double *U;		/* its Cholesky factor */
+	double *work;		/* 3 n */
+	double *g;		/* n */
+	double *y;		/* n */
+	struct row *row;
+	double *schur;		/* exact: m x m, its Cholesky factor R (upper) */
+	double *lam, *dlam;	/* m */
+};
+
+static double
+row_dot(const struct row *r, int p, const double *x)
+{
+	double s = 0;
+	int j;
+
+	for (j = 0; j <= p; j++)
+		s += r->v[j] * x[r->first + j];
+	return s;
+}
+
+static void
+row_axpy(const struct row *r, int p, double s, double *y)
+{
+	int j;
+
+	for (j = 0; j <= p; j++)
+		y[r->first + j] += s * r->v[j];
+}
+
+/* H = S0 + 2 sum c_k B_k^T B_k, c_k = rho_k (use_a 0) or a_k (use_a 1). */
+static void
+build(struct sys *s, int use_a)
+{
+	int n = s->n, p = s->p, k, i, j;
+	size_t len = (size_t)n * (size_t)(p + 1);
+
+	memcpy(s->H, s->S0, len * sizeof *s->H);
+	for (k = 0; k < s->m; k++) {
+		const struct row *r = &s->row[k];
+		double c = 2 * (use_a ? r->a : r->rho);
+
+		for (i = 0; i <= p; i++)
+			for (j = i; j <= p; j++)
+				band_add(n, p, s->H, r->first + i, r->first + j, c * r->v[i] * r->v[j]);
+	}
+	memcpy(s->U, s->H, len * sizeof *s->U);
+}
+
+/* Dense Cholesky S = R^T R of the m x m Schur complement, in place (upper). */
+static int
+schur_factor(double *S, int m, int *bad)
+{
+	int i, j, k;
+	double d;
+
+	for (i = 0; i < m; i++) {
+		d = S[i * m + i];
+		for (k = 0; k < i; k++)
+			d -= S[k * m + i] * S[k * m + i];
+		/*
+		 * A pivot that keeps less than 1e-10 of the diagonal: constraint
+		 * i is (nearly) a combination of those before it.
+		 */
+		if (!(d > 1e-10 * S[i * m + i])) {
+			*bad = i;
+			return -1;
+		}
+		d = sqrt(d);
+		S[i * m + i] = d;
+		for (j = i + 1; j < m; j++) {
+			double v = S[i * m + j];
+
+			for (k = 0; k < i; k++)
+				v -= S[k * m + i] * S[k * m + j];
+			S[i * m + j] = v / d;
+		}
+	}
+	return 0;
+}
+
+/* Solve R^T R x = b with the leading q x q block of the factor. */
+static void
+schur_solve(const double *R, int m, int q, double *x)
+{
+	int i, k;
+
+	for (i = 0; i < q; i++) {
+		for (k = 0; k < i; k++)
+			x[i] -= R[k * m + i] * x[k];
+		x[i] /= R[i * m + i];
+	}
+	for (i = q - 1; i >= 0; i--) {
+		for (k = i + 1; k < q; k++)
+			x[i] -= R[i * m + k] * x[k];
+		x[i] /= R[i * m + i];
+	}
+}
+
+/*
+ * S = B H^-1 B^T, one banded solve per constraint: O(m n p) time, O(n + m^2)
+ * memory.  A singular S means dependent or conflicting constraints: name
+ * the failing one and the earlier one it leans on most.
+ */
+static int
+schur_build(struct sys *s, const struct solve_con *con, struct dm_err *e)
+{
+	int n = s->n, p = s->p, m = s->m, k, l, i, bad;
+	double *S = s->schur, *z = s->y;
+
+	for (l = 0; l < m; l++) {
+		for (i = 0; i < n; i++)
+			z[i] = 0;
+		row_axpy(&s->row[l], p, 1, z);
+		band_solve(n, p, s->U, z, 1);
+		for (k = 0; k < m; k++)
+			S[k * m + l] = row_dot(&s->row[k], p, z);
+	}
+	for (k = 0; k < m; k++)
+		for (l = k + 1; l < m; l++)
+			S[k * m + l] = S[l * m + k] = (S[k * m + l] + S[l * m + k]) / 2;
+	if (schur_factor(S, m, &bad) == 0)
+		return 0;
+	{
+		/* Which earlier constraints is constraint bad a combination of? */
+		double *y = s->lam, best = 0;
+		int who = -1;
+
+		if (bad > 0) {
+			for (k = 0; k < bad; k++)
+				y[k] = S[k * m + bad];	/* R^-T S(0..bad-1, bad), already applied */
+			/* S[k][bad] for k < bad now holds R^-T column; finish with R^-1. */
+			for (i = bad - 1; i >= 0; i--) {
+				for (k = i + 1; k < bad; k++)
+					y[i] -= S[i * m + k] * y[k];
+				y[i] /= S[i * m + i];
+			}
+			for (k = 0; k < bad; k++)
+				if (fabs(y[k]) > best) {
+					best = fabs(y[k]);
+					who = k;
+				}
+		}
+		if (who >= 0)
+			return dm_errf(e, con[bad].rec->file, con[bad].rec->line,
+			    "exact constraints conflict or depend on each other: this one and the one at line %ld (add them as one, move one, or use the penalty method)",
+			    con[who].rec->line);
+		return dm_errf(e, con[bad].rec->file, con[bad].rec->line,
+		    "exact constraint cannot be met: its row is zero");
+	}
+}
+
+/*
+ * One coordinate: minimise 1/2 x^T S0 x - f^T x subject to B_k x = t_k.
+ * f may be NULL (no forces).  x gets n numbers.
+ */
+static void
+sys_solve(struct sys *s, const double *f, const double *t, double *x)
+{
+	int n = s->n, p = s->p, m = s->m, k, i, it;
+	double *g = s->g, *y = s->y, *lam = s->lam, *dl = s->dlam;
+
+	for (i = 0; i < n; i++)
+		g[i] = f ? f[i] : 0;
+	if (!s->exact) {
+		/* Paper eq. 22: (K + 2 sum a B^T B) P = f + 2 sum a B^T X. */
+		for (k = 0; k < m; k++)
+			row_axpy(&s->row[k], p, 2 * s->row[k].a * t[k], g);
+		memcpy(x, g, (size_t)n * sizeof *x);
+		band_solve_refined(n, p, s->H, s->U, x, s->work);
+		return;
+	}
+	/*
+	 * KKT: K x + B^T l = f, B x = t, written with H = K + 2 sum r B^T B and
+	 * g = f + 2 sum r B^T t (the same equations, as B x = t):
+	 *	H x + B^T l = g,  B x = t.
+	 * l = S^-1 (B H^-1 g - t), x = H^-1 (g - B^T l).
+	 */
+	for (k = 0; k < m; k++)
+		row_axpy(&s->row[k], p, 2 * s->row[k].rho * t[k], g);
+	memcpy(y, g, (size_t)n * sizeof *y);
+	band_solve(n, p, s->U, y, 1);
+	for (k = 0; k < m; k++)
+		lam[k] = row_dot(&s->row[k], p, y) - t[k];
+	schur_solve(s->schur, m, m, lam);
+	memcpy(x, g, (size_t)n * sizeof *x);
+	for (k = 0; k < m; k++)
+		row_axpy(&s->row[k], p, -lam[k], x);
+	band_solve(n, p, s->U, x, 1);
+	/*
+	 * Two steps of iterative refinement on the whole KKT system, with the
+	 * same factors: residuals rs = g - H x - B^T l, rc = t - B x.
+	 */
+	for (it = 0; it < 2; it++) {
+		double *rs = s->work, *hx = s->work + n;
+
+		band_mul(n, p, s->H, x, hx);
+		for (i = 0; i < n; i++)
+			rs[i] = g[i] - hx[i];
+		for (k = 0; k < m; k++)
+			row_axpy(&s->row[k], p, -lam[k], rs);
+		memcpy(y, rs, (size_t)n * sizeof *y);
+		band_solve(n, p, s->U, y, 1);
+		for (k = 0; k < m; k++)
+			dl[k] = row_dot(&s->row[k], p, y) - (t[k] - row_dot(&s->row[k], p, x));
+		schur_solve(s->schur, m, m, dl);
+		for (k = 0; k < m; k++)
+			row_axpy(&s->row[k], p, -dl[k], rs);
+		band_solve(n, p, s->U, rs, 1);
+		for (i = 0; i < n; i++)
+			x[i] += rs[i];
+		for (k = 0; k < m; k++)
+			lam[k] += dl[k];
+	}
+}
+
+/*
+ * Rest mode solves for the displacement D = x - x0: the targets become
+ * t - B x0.  base is x0 (NULL in absolute mode); x gets x0 + D, d gets D.
+ */
+static void
+coord(struct sys *s, const double *f, const double *t, const double *base,
+    double *tt, double *d, double *x)
+{
+	int k, i;
+
+	for (k = 0; k < s->m; k++)
+		tt[k] = base ? t[k] - row_dot(&s->row[k], s->p, base) : t[k];
+	sys_solve(s, f, tt, d);
+	for (i = 0; i < s->n; i++)
+		x[i] = base ? base[i] + d[i] : d[i];
+}
+
+static double
+binom(int n, int k)
+{
+	double b = 1;
+	int i;
+
+	for (i = 1; i <= k; i++)
+		b = b * (n - k + i) / i;
+	return b;
+}
+
+/* The order-th derivative of sum N_i col_i at t. */
+static double
+col_deriv(int n, int p, const double *U, const double *col, double t, int order)
+{
+	double ders[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)], s = 0;
+	int sp = find_span(n, p, t, U), j;
+
+	if (order > p)
+		return 0;
+	basis_ders(sp, t, p, order, U, ders);
+	for (j = 0; j <= p; j++)
+		s += ders[order * (p + 1) + j] * col[sp - p + j];
+	return s;
+}
+
+/* Cartesian control points from homogeneous columns (w = 1 when not rational). */
+static void
+to_cartesian(int n, const double *Ph, int rational, double *P)
+{
+	int i, c;
+
+	for (i = 0; i < n; i++) {
+		double w = rational ? Ph[3 * (size_t)n + i] : 1;
+
+		for (c = 0; c < 3; c++)
+			P[4 * (size_t)i + c] = Ph[(size_t)c * n + i] / w;
+		P[4 * (size_t)i + 3] = w;
+	}
+}
+
+static const char *
+kind_name(const struct dm_record *r)
+{
+	switch (r->kind) {
+	case DM_REC_POINT:
+		return "point";
+	case DM_REC_TANGENT:
+		return "tangent";
+	case DM_REC_DERIV:
+		return "deriv";
+	case DM_REC_PIN:
+		return "pin";
+	case DM_REC_DRAG:
+		return "drag";
+	default:
+		return "force";
+	}
+}
+
+/* Resolve the records to constraints at parameters, and collect the forces. */
+static int
+resolve(const struct dm_curve *c, const struct dm_record *const *rec, int nrec,
+    const struct solve_opts *o, struct solve_report *r, struct dm_err *e)
+{
+	double d[3 * (DM_MAXDEG + 1)];
+	int i, k;
+
+	r->con = calloc((size_t)nrec + 1, sizeof *r->con);
+	r->force = calloc((size_t)nrec + 1, sizeof *r->force);
+	if (r->con == NULL || r->force == NULL)
+		return dm_errf(e, c->file, c->line, "out of memory");
+	for (i = 0; i < nrec; i++) {
+		const struct dm_record *x = rec[i];
+		struct solve_con *q = &r->con[r->ncon];
+
+		if (x->kind == DM_REC_FORCE) {
+			r->force[r->nforce++] = x;
+			continue;
+		}
+		q->rec = x;
+		q->order = x->kind == DM_REC_DRAG || x->kind == DM_REC_PIN ? 0 : x->order;
+		if (q->order > c->p)
+			return dm_errf(e, x->file, x->line,
+			    "derivative of order %d above the curve's degree %d is zero: it cannot be constrained",
+			    q->order, c->p);
+		if (x->kind == DM_REC_DRAG)
+			q->t = curve_invert(c, x->from, NULL);
+		else
+			q->t = x->t;
+		if (x->kind == DM_REC_PIN) {
+			curve_derivs(c, q->t, 0, d);
+			memcpy(q->x, d, sizeof q->x);
+		} else
+			memcpy(q->x, x->x, sizeof q->x);
+		q->w = x->has_w ? x->w : curve_weight(c, q->t);
+		r->ncon++;
+	}
+	for (k = 0; k < o->nw; k++) {
+		long K = o->wk[k];
+
+		if (K < 1 || K > r->ncon)
+			return dm_errf(e, c->file, c->line,
+			    "-W %ld: the curve has %d constraint%s", K, r->ncon, r->ncon == 1 ? "" : "s");
+		if (!c->rational)
+			return dm_errf(e, c->file, c->line,
+			    "-W %ld: the curve is not rational; constraint weights apply to NURBS curves", K);
+		if (r->con[K - 1].order != 0)
+			return dm_errf(e, r->con[K - 1].rec->file, r->con[K - 1].rec->line,
+			    "-W %ld: a %s constraint has no weight; only point, pin and drag do",
+			    K, kind_name(r->con[K - 1].rec));
+		r->con[K - 1].w = o->wv[k];
+	}
+	return 0;
+}
+
+/*
+ * What the constraints leave free, found before any factorisation so the
+ * message can say what is missing.  The energy's null space is the
+ * constants when alpha > 0 (a point constraint fixes them: B 1 = 1, while
+ * derivative rows give B 1 = 0), and the linear functions a + b t when
+ * alpha = 0 (point rows give (1, T), tangent rows (0, 1), higher orders
+ * (0, 0): these must span the plane).
+ */
+static int
+determined(const struct dm_curve *c, const struct solve_report *r, double alpha,
+    struct dm_err *e)
+{
+	int k, l, points = 0;
+
+	for (k = 0; k < r->ncon; k++)
+		points += r->con[k].order == 0;
+	if (alpha > 0) {
+		if (points == 0)
+			return dm_errf(e, r->con[0].rec->file, r->con[0].rec->line,
+			    "derivative constraints alone leave the curve free to move: add a point, pin or drag constraint");
+		return 0;
+	}
+	for (k = 0; k < r->ncon; k++)
+		for (l = k + 1; l < r->ncon; l++) {
+			const struct solve_con *a = &r->con[k], *b = &r->con[l];
+			double a0 = a->order == 0, a1 = a->order == 0 ? a->t : a->order == 1;
+			double b0 = b->order == 0, b1 = b->order == 0 ? b->t : b->order == 1;
+
+			if (a0 * b1 - a1 * b0 != 0)
+				return 0;
+		}
+	return dm_errf(e, c->file, c->line,
+	    "bending alone (alpha 0) leaves straight lines free: give two point constraints at different parameters, or a point and a tangent, or stretching (-a)");
+}
+
+/* The condition message the man page documents. */
+static int
+cond_error(const struct dm_curve *c, double cond, struct dm_err *e)
+{
+	return dm_errf(e, c->file, c->line,
+	    "system cannot be solved accurately: condition estimate ~1e%d; use a smaller penalty (-k), exact mode (-x), or more constraints",
+	    (int)floor(log10(cond) + 0.5));
+}
+
+/* 1/2 sum P^hT K P^h over x, y, z and, for a rational curve, w. */
+static double
+energy4(int n, int p, const double *K, const double *Ph, int rational)
+{
+	double s = 0;
+	int c;
+
+	for (c = 0; c < 3 + rational; c++)
+		s += stiffness_energy(n, p, K, Ph + (size_t)c * n, 1);
+	return s;
+}
+
+int
+solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
+    const struct dm_record *const *rec, int nrec, const struct solve_opts *o,
+    struct solve_report *r, struct dm_err *e)
+{
+	int n = c->n, p = c->p, m, i, k, j, cc, iter, rational = c->rational;
+	size_t len = (size_t)n * (size_t)(p + 1);
+	double alpha = o->alpha, beta = o->beta, md, scale;
+	double *K = NULL, *S0 = NULL, *Ph0 = NULL, *Ph = NULL, *D = NULL, *f = NULL;
+	double *tgt = NULL, *tt = NULL, *est = NULL, *P = NULL, *wd = NULL;
+	double ders[3 * (DM_MAXDEG + 1)];
+	struct sys s;
+	struct dm_curve tmp;
+	int rc = -1, nf;
+
+	memset(r, 0, sizeof *r);
+	memset(&s, 0, sizeof s);
+	if (st != NULL) {
+		if (st->n != n || st->p != p)
+			return dm_errf(e, st->file, st->line,
+			    "stiffness block is for %d control points of degree %d, the curve has %d of degree %d",
+			    st->n, st->p, n, p);
+		if ((o->alpha_set && st->alpha != alpha) || (o->beta_set && st->beta != beta))
+			return dm_errf(e, st->file, st->line,
+			    "stiffness block has alpha %g beta %g, not the -a/-b asked for (%g, %g)",
+			    st->alpha, st->beta, alpha, beta);
+		alpha = st->alpha;
+		beta = st->beta;
+	}
+	if (!(alpha >= 0 && beta >= 0))
+		return dm_errf(e, st ? st->file : c->file, st ? st->line : c->line,
+		    "stiffness must not be negative");
+	if (alpha == 0 && (beta == 0 || p < 2))
+		return dm_errf(e, c->file, c->line, beta == 0 ?
+		    "alpha and beta are both 0: the curve has no energy to minimise" :
+		    "a degree 1 curve has no bending energy: give stretching (-a)");
+	if (resolve(c, rec, nrec, o, r, e) < 0)
+		goto out;
+	m = r->ncon;
+	nf = r->nforce;
+
+	K = calloc(len, sizeof *K);
+	S0 = calloc(len, sizeof *S0);
+	Ph0 = malloc(4 * (size_t)n * sizeof *Ph0);
+	Ph = malloc(4 * (size_t)n * sizeof *Ph);
+	D = calloc(4 * (size_t)n, sizeof *D);
+	f = calloc(3 * (size_t)n, sizeof *f);
+	P = malloc(4 * (size_t)n * sizeof *P);
+	tgt = malloc(((size_t)m + 1) * sizeof *tgt);
+	tt = malloc(((size_t)m + 1) * sizeof *tt);
+	est = calloc(3 * ((size_t)m + 1) * (DM_MAXDEG + 1), sizeof *est);
+	wd = calloc(((size_t)m + 1) * (DM_MAXDEG + 1), sizeof *wd);
+	if (!K || !S0 || !Ph0 || !Ph || !D || !f || !P || !tgt || !tt || !est || !wd) {
+		dm_errf(e, c->file, c->line, "out of memory");
+		goto out;
+	}
+	/* Homogeneous columns: x w, y w, z w, w (w = 1 when not rational). */
+	for (i = 0; i < n; i++) {
+		double w = c->P[4 * (size_t)i + 3];
+
+		for (cc = 0; cc < 3; cc++)
+			Ph0[(size_t)cc * n + i] = c->P[4 * (size_t)i + cc] * w;
+		Ph0[3 * (size_t)n + i] = w;
+	}
+	if (st != NULL)
+		memcpy(K, st->K, len * sizeof *K);
+	else
+		stiffness_add(n, p, c->U, alpha, beta, 0, K);
+	r->energy_before = energy4(n, p, K, Ph0, rational);
+
+	if (m == 0) {
+		if (!o->rest) {
+			dm_errf(e, c->file, c->line,
+			    "no constraint: absolute mode needs a point, pin or drag constraint (or use rest mode, -r)");
+			goto out;
+		}
+		if (nf == 0) {
+			/* Rest mode with nothing to do: D = 0, the input as it is. */
+			r->unchanged = 1;
+			r->energy_after = r->energy_before;
+			rc = 0;
+			goto out;
+		}
+		if (o->gamma == 0) {
+			dm_errf(e, r->force[0]->file, r->force[0]->line,
+			    "forces without constraints move the curve without bound: add a constraint, or an elastic foundation (-g)");
+			goto out;
+		}
+	} else if (!(o->rest && o->gamma > 0) && determined(c, r, alpha, e) < 0)
+		goto out;
+	if (o->exact && m > DM_MAXEXACT) {
+		dm_errf(e, c->file, c->line, "%d constraints: exact mode takes at most %d (use the penalty method)",
+		    m, DM_MAXEXACT);
+		goto out;
+	}
+
+	/* The rows B_k and the system matrix S0 = K (+ gamma M). */
+	s.n = n;
+	s.p = p;
+	s.m = m;
+	s.exact = o->exact;
+	s.S0 = S0;
+	s.row = calloc((size_t)m + 1, sizeof *s.row);
+	s.H = malloc(len * sizeof *s.H);
+	s.U = malloc(len * sizeof *s.U);
+	s.work = malloc(3 * (size_t)n * sizeof *s.work);
+	s.g = malloc((size_t)n * sizeof *s.g);
+	s.y = malloc((size_t)n * sizeof *s.y);
+	s.lam = malloc(((size_t)m + 1) * sizeof *s.lam);
+	s.dlam = malloc(((size_t)m + 1) * sizeof *s.dlam);
+	if (o->exact)
+		s.schur = malloc(((size_t)m * m + 1) * sizeof *s.schur);
+	if (!s.row || !s.H || !s.U || !s.work || !s.g || !s.y || !s.lam || !s.dlam ||
+	    (o->exact && !s.schur)) {
+		dm_errf(e, c->file, c->line, "out of memory");
+		goto out;
+	}
+	memcpy(S0, K, len * sizeof *S0);
+	if (o->rest && o->gamma > 0)
+		stiffness_add(n, p, c->U, 0, 0, o->gamma, S0);
+	md = 0;
+	for (i = 0; i < n; i++)
+		md += S0[(size_t)i * (p + 1)];
+	md /= n;
+	for (k = 0; k < m; k++) {
+		struct row *w = &s.row[k];
+		int sp = find_span(n, p, r->con[k].t, c->U), ord = r->con[k].order;
+
+		basis_ders(sp, r->con[k].t, p, ord, c->U, ders);
+		w->first = sp - p;
+		w->norm2 = 0;
+		for (j = 0; j <= p; j++) {
+			w->v[j] = ders[ord * (p + 1) + j];
+			w->norm2 += w->v[j] * w->v[j];
+		}
+		w->rho = md / w->norm2;
+		w->a = o->penalty > 0 ? o->penalty : DM_PENALTY * w->rho;
+		if (w->a > r->penalty_max)
+			r->penalty_max = w->a;
+	}
+
+	/*
+	 * The guard: H = K + 2 sum r B^T B, with constraints weighted like
+	 * control points, carries the problem's own conditioning (the penalty
+	 * method's large a only adds benign ill-conditioning on top).
+	 */
+	build(&s, 0);
+	if (band_cholesky(n, p, s.U, &i) < 0) {
+		dm_errf(e, c->file, c->line,
+		    "singular system: the constraints do not determine the curve near control point %d (add constraints there)", i);
+		goto out;
+	}
+	r->cond = band_condest(n, p, s.H, s.U, s.work);
+	if (r->cond > DM_MAXCOND) {
+		cond_error(c, r->cond, e);
+		goto out;
+	}
+	if (o->exact) {
+		if (schur_build(&s, r->con, e) < 0)
+			goto out;
+	} else {
+		build(&s, 1);
+		if (band_cholesky(n, p, s.U, &i) < 0) {
+			dm_errf(e, c->file, c->line,
+			    "system cannot be solved accurately: the penalty %g swamps the stiffness near control point %d; use a smaller penalty (-k) or exact mode (-x)",
+			    r->penalty_max, i);
+			goto out;
+		}
+	}
+
+	/* Forces (paper Fig. 4): f += N(T)^T F, on the homogeneous x, y, z. */
+	for (k = 0; k < nf; k++) {
+		const struct dm_record *x = r->force[k];
+		int sp = find_span(n, p, x->t, c->U);
+
+		basis_funs(sp, x->t, p, c->U, ders);
+		for (cc = 0; cc < 3; cc++)
+			for (j = 0; j <= p; j++)
+				f[(size_t)cc * n + sp - p + j] += ders[j] * x->x[cc];
+	}
+
+	/*
+	 * The weight equation first (paper eq. 34): B_k w = W for a point
+	 * constraint; a derivative constraint keeps w's derivative as it is
+	 * (so all four coordinates share the rows and the factorisation).
+	 */
+	if (rational) {
+		for (k = 0; k < m; k++)
+			tgt[k] = r->con[k].order == 0 ? r->con[k].w :
+			    col_deriv(n, p, c->U, Ph0 + 3 * (size_t)n, r->con[k].t, r->con[k].order);
+		coord(&s, NULL, tgt, o->rest ? Ph0 + 3 * (size_t)n : NULL, tt,
+		    D + 3 * (size_t)n, Ph + 3 * (size_t)n);
+		for (i = 0; i < n; i++)
+			if (!(Ph[3 * (size_t)n + i] > 0)) {
+				char list[160];
+				size_t used = 0;
+
+				list[0] = '\0';
+				for (k = 0; k < m && used + 24 < sizeof list; k++)
+					if (r->con[k].order == 0)
+						used += (size_t)snprintf(list + used, sizeof list - used, "%s%.7g",
+						    used ? ", " : "", r->con[k].w);
+				dm_errf(e, c->file, c->line,
+				    "weight of control point %d comes out %.3g <= 0: the constraint weights (%s) are too far apart",
+				    i, Ph[3 * (size_t)n + i], list);
+				goto out;
+			}
+		/* w and its derivatives at each constraint, for the x, y, z targets. */
+		for (k = 0; k < m; k++)
+			for (j = 0; j <= r->con[k].order; j++)
+				wd[(size_t)k * (DM_MAXDEG + 1) + j] =
+				    col_deriv(n, p, c->U, Ph + 3 * (size_t)n, r->con[k].t, j);
+	} else
+		for (i = 0; i < n; i++)
+			Ph[3 * (size_t)n + i] = 1;
+
+	/*
+	 * x, y, z.  A point constraint is B P^h = X W (eq. 34).  A derivative
+	 * constraint C^(k)(T) = V holds in 3D when
+	 *	(w C)^(k) = sum_j binom(k, j) w^(k-j) C^(j) = B_k P^h,
+	 * linear once w is known and the lower derivatives C^(j)(T), j < k,
+	 * are: from a constraint of order j at the same T when there is one,
+	 * else from the current curve, iterated to a fixed point.  For a
+	 * non-rational curve w = 1 and the target is V itself.
+	 */
+	scale = 0;
+	for (i = 0; i < 4 * n; i++)
+		if ((i & 3) != 3 && fabs(c->P[i]) > scale)
+			scale = fabs(c->P[i]);
+	for (k = 0; k < m; k++)
+		if (rational && r->con[k].order > 0) {
+			curve_derivs(c, r->con[k].t, r->con[k].order, ders);
+			memcpy(est + (size_t)k * 3 * (DM_MAXDEG + 1), ders,
+			    3 * (size_t)r->con[k].order * sizeof *est);
+		}
+	for (iter = 0;; iter++) {
+		int unknown = 0;
+		double change = 0;
+
+		for (cc = 0; cc < 3; cc++) {
+			for (k = 0; k < m; k++) {
+				const struct solve_con *q = &r->con[k];
+				const double *w = wd + (size_t)k * (DM_MAXDEG + 1);
+
+				if (!rational) {
+					tgt[k] = q->x[cc];
+					continue;
+				}
+				tgt[k] = w[0] * q->x[cc];
+				if (q->order == 0) {
+					tgt[k] = q->w * q->x[cc];
+					continue;
+				}
+				for (j = 0; j < q->order; j++) {
+					double cj = est[((size_t)k * (DM_MAXDEG + 1) + j) * 3 + cc];
+					int l;
+
+					/* A constraint of order j at the same T gives C^(j) exactly. */
+					for (l = 0; l < m; l++)
+						if (r->con[l].order == j && r->con[l].t == q->t) {
+							cj = r->con[l].x[cc];
+							break;
+						}
+					if (l == m)
+						unknown = 1;
+					tgt[k] += binom(q->order, j) * w[q->order - j] * cj;
+				}
+			}
+			coord(&s, nf ? f + (size_t)cc * n : NULL, tgt,
+			    o->rest ? Ph0 + (size_t)cc * n : NULL, tt, D + (size_t)cc * n, Ph + (size_t)cc * n);
+		}
+		r->iterations = iter + 1;
+		if (!unknown)
+			break;
+		/* The lower derivatives of the new curve: the next estimates. */
+		to_cartesian(n, Ph, rational, P);
+		tmp = *c;
+		tmp.P = P;
+		for (k = 0; k < m; k++) {
+			double *ek = est + (size_t)k * 3 * (DM_MAXDEG + 1);
+
+			if (r->con[k].order == 0)
+				continue;
+			curve_derivs(&tmp, r->con[k].t, r->con[k].order, ders);
+			for (j = 0; j < 3 * r->con[k].order; j++) {
+				if (fabs(ders[j] - ek[j]) > change)
+					change = fabs(ders[j] - ek[j]);
+				ek[j] = ders[j];
+			}
+		}
+		if (change <= 1e-14 * (scale > 0 ? scale : 1))
+			break;
+		if (iter + 1 >= MAXITER) {
+			for (k = 0; k < m && r->con[k].order == 0; k++)
+				;
+			dm_errf(e, r->con[k].rec->file, r->con[k].rec->line,
+			    "rational derivative constraint did not converge in %d iterations (the weights change fast near t = %g): add a point constraint at the same parameter",
+			    MAXITER, r->con[k].t);
+			goto out;
+		}
+	}
+
+	to_cartesian(n, Ph, rational, P);
+	/* Rest mode: a control point that did not move is the input's exactly. */
+	if (o->rest)
+		for (i = 0; i < n; i++)
+			if (D[i] == 0 && D[(size_t)n + i] == 0 && D[2 * (size_t)n + i] == 0 &&
+			    D[3 * (size_t)n + i] == 0)
+				memcpy(P + 4 * (size_t)i, c->P + 4 * (size_t)i, 4 * sizeof *P);
+	memcpy(c->P, P, 4 * (size_t)n * sizeof *P);
+	for (k = 0; k < m; k++) {
+		struct solve_con *q = &r->con[k];
+		double d2 = 0;
+
+		curve_derivs(c, q->t, q->order, ders);
+		for (cc = 0; cc < 3; cc++)
+			d2 += (ders[3 * q->order + cc] - q->x[cc]) * (ders[3 * q->order + cc] - q->x[cc]);
+		q->resid = sqrt(d2);
+		if (!rational)
+			q->w = 1;
+	}
+	r->energy_after = energy4(n, p, K, Ph, rational);
+	rc = 0;
+out:
+	free(K);
+	free(S0);
+	free(Ph0);
+	free(Ph);
+	free(D);
+	free(f);
+	free(P);
+	free(tgt);
+	free(tt);
+	free(est);
+	free(wd);
+	free(s.row);
+	free(s.H);
+	free(s.U);
+	free(s.work);
+	free(s.g);
+	free(s.y);
+	free(s.lam);
+	free(s.dlam);
+	free(s.schur);
+	if (rc < 0)
+		solve_report_free(r);
+	return rc;
+}
+
+void
+solve_report_free(struct solve_report *r)
+{
+	free(r->con);
+	free(r->force);
+	r->con = NULL;
+	r->force = NULL;
+	r->ncon = r->nforce = 0;
+}
