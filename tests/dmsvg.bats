@@ -1,0 +1,351 @@
+#!/usr/bin/env bats
+# dmsvg: the picture is XML, and what it draws sits where the view
+# transform of dmsvg(1) puts dmeval's points.  The transform is implemented
+# again, from the man page, in tests/svgcheck.py.
+
+bats_require_minimum_version 1.5.0
+
+setup() {
+	: "${BIN:=$BATS_TEST_DIRNAME/../bin}"
+	CHECK="python3 $BATS_TEST_DIRNAME/svgcheck.py"
+	T=$BATS_TEST_TMPDIR
+	# a non-planar cubic with uneven knots
+	cat > "$T/helix.dm" <<-'EOF'
+	dm 1
+	curve helix
+	degree 3
+	knots 0 0 0 0 0.2 0.5 0.6 1 1 1 1
+	cp 1 0 0
+	cp 1 1 0.5
+	cp 0 1.5 1
+	cp -1 1 1.5
+	cp -1 0 2
+	cp 0 -1 2.5
+	cp 1 -0.5 3
+	end
+	EOF
+	# the rational quadratic unit circle (The NURBS Book, Ex. 7.2)
+	cat > "$T/circle.dm" <<-'EOF'
+	curve
+	degree 2
+	knots 0 0 0 0.25 0.25 0.5 0.5 0.75 0.75 1 1 1
+	cp 1 0 0 1
+	cp 1 1 0 0.70710678118654757
+	cp 0 1 0 1
+	cp -1 1 0 0.70710678118654757
+	cp -1 0 0 1
+	cp -1 -1 0 0.70710678118654757
+	cp 0 -1 0 1
+	cp 1 -1 0 0.70710678118654757
+	cp 1 0 0 1
+	end
+	EOF
+	cat > "$T/before.dm" <<-'EOF'
+	curve arch
+	degree 3
+	knots 0 0 0 0 0.3 0.7 1 1 1 1
+	cp 0 0 0
+	cp 1 2 0
+	cp 3 3 0
+	cp 5 3 0
+	cp 7 2 0
+	cp 8 0 0
+	end
+	EOF
+	# an "after" written by hand: another curve of the same name, with
+	# the records dmsolve writes after it
+	cat > "$T/after.dm" <<-'EOF'
+	curve arch
+	degree 3
+	knots 0 0 0 0 0.3 0.7 1 1 1 1
+	cp 0 0 0
+	cp 1 2.5 0
+	cp 3 4 0
+	cp 5 3.5 0
+	cp 7 2 0
+	cp 8 0 0
+	end
+	point 0.5 4 3.6 0
+	point 0.9 7.5 0.9 0
+	deriv 1 0.2 1 1 0
+	EOF
+}
+
+# dmeval at the given parameters, into FILE
+eval_at() {
+	f=$1 out=$2
+	shift 2
+	args=
+	for t in "$@"; do args="$args -t $t"; done
+	"$BIN/dmeval" $args "$f" > "$out"
+}
+
+# "x,y,z" of line N of a points file
+point_of() {
+	sed -n "$2p" "$1" | awk '{ print $1 "," $2 "," $3 }'
+}
+
+@test "dmsvg: the picture is well-formed XML with an svg root" {
+	"$BIN/dmsvg" -l all "$T/helix.dm" > "$T/h.svg"
+	$CHECK xml "$T/h.svg"
+	if command -v xmllint >/dev/null; then xmllint --noout "$T/h.svg"; fi
+	grep -q '<svg xmlns="http://www.w3.org/2000/svg" version="1.1" width="640" height="480"' "$T/h.svg"
+	grep -q 'font-family="sans-serif"' "$T/h.svg"
+}
+
+@test "dmsvg: a 3D curve at -v 30,40 in a -b window lies on dmeval's curve within 0.25 px" {
+	"$BIN/dmsvg" -v 30,40 -s 500x400 -b -3,-2,3,4 "$T/helix.dm" > "$T/h.svg"
+	"$BIN/dmeval" -n 4001 "$T/helix.dm" > "$T/h.pts"
+	$CHECK path "$T/h.svg" 30,40,500,400,-3,-2,3,4,0 curve-1 "$T/h.pts" 0.25
+}
+
+@test "dmsvg: the same at -v 200,-65, a view from below" {
+	"$BIN/dmsvg" -v 200,-65 -s 300x700 -b -3,-4,3,4 "$T/helix.dm" > "$T/h.svg"
+	"$BIN/dmeval" -n 4001 "$T/helix.dm" > "$T/h.pts"
+	$CHECK path "$T/h.svg" 200,-65,300,700,-3,-4,3,4,0 curve-1 "$T/h.pts" 0.25
+}
+
+@test "dmsvg: a mistaken transform fails the check (the check can fail)" {
+	"$BIN/dmsvg" -v 30,40 -s 500x400 -b -3,-2,3,4 "$T/helix.dm" > "$T/h.svg"
+	"$BIN/dmeval" -n 4001 "$T/helix.dm" > "$T/h.pts"
+	run $CHECK path "$T/h.svg" 30,41,500,400,-3,-2,3,4,0 curve-1 "$T/h.pts" 0.25
+	[ "$status" -eq 1 ]
+	run $CHECK path "$T/h.svg" 30,40,500,400,-3,-2,3,4.01,0 curve-1 "$T/h.pts" 0.25
+	[ "$status" -eq 1 ]
+}
+
+@test "dmsvg: the fitted window is the bounding box of dmeval's points with a 5% margin" {
+	"$BIN/dmsvg" -v 60,20 -s 640x480 "$T/helix.dm" > "$T/h.svg"
+	"$BIN/dmeval" -n 20001 "$T/helix.dm" > "$T/h.pts"
+	view=$($CHECK fit "$T/h.pts" 60 20 640 480)
+	$CHECK path "$T/h.svg" "$view" curve-1 "$T/h.pts" 0.3
+}
+
+@test "dmsvg: the rational unit circle fits [-1,1]^2 exactly: radius 216 px about (320,240)" {
+	"$BIN/dmsvg" "$T/circle.dm" > "$T/c.svg"
+	"$BIN/dmeval" -n 4001 "$T/circle.dm" > "$T/c.pts"
+	$CHECK path "$T/c.svg" 0,90,640,480,-1,-1,1,1,24 curve-1 "$T/c.pts" 0.25
+	# the extremes, in closed form: 320 +- 216, 240 +- 216
+	tr ' ' '\n' < "$T/c.svg" | grep -q '^536$'
+	run python3 -c '
+import sys, xml.dom.minidom, math
+d = xml.dom.minidom.parse(sys.argv[1])
+p = [e for e in d.getElementsByTagName("path") if e.getAttribute("id") == "curve-1"][0]
+t = p.getAttribute("d").split()
+pts = [(float(t[i + 1]), float(t[i + 2])) for i in range(0, len(t), 3)]
+r = [math.hypot(x - 320, y - 240) for x, y in pts]
+print(len(pts), min(r), max(r))
+assert 215.8 < min(r) and max(r) < 216.01, (min(r), max(r))
+assert min(x for x, y in pts) == 104 and max(x for x, y in pts) == 536
+assert min(y for x, y in pts) == 24 and max(y for x, y in pts) == 456
+' "$T/c.svg"
+	echo "$output"
+	[ "$status" -eq 0 ]
+}
+
+@test "dmsvg: control points and knot ticks sit at the control points and at C(u_i)" {
+	"$BIN/dmsvg" -v 30,40 -s 500x400 -b -3,-2,3,4 -l all "$T/helix.dm" > "$T/h.svg"
+	view=30,40,500,400,-3,-2,3,4,0
+	$CHECK count "$T/h.svg" points-1 circle 7
+	grep '^cp' "$T/helix.dm" | while read -r _ x y z; do
+		$CHECK mark "$T/h.svg" $view points-1 circle.cp "$x,$y,$z" 0.01
+	done
+	# the distinct knots of the domain: 0 0.2 0.5 0.6 1
+	$CHECK count "$T/h.svg" knots-1 line 5
+	eval_at "$T/helix.dm" "$T/k.pts" 0 0.2 0.5 0.6 1
+	for i in 1 2 3 4 5; do
+		$CHECK mark "$T/h.svg" $view knots-1 line.knot "$(point_of "$T/k.pts" $i)" 0.02
+	done
+	# the polygon passes through the control points
+	grep '^cp' "$T/helix.dm" | awk '{ print $2, $3, $4 }' > "$T/poly.pts"
+	$CHECK path "$T/h.svg" $view polygon-1 "$T/poly.pts" 0.01
+}
+
+@test "dmsvg: before and after: square at C_before(T), circle at the target, arrow at C_after(T)" {
+	cat "$T/before.dm" "$T/after.dm" | "$BIN/dmsvg" -b -1,-1,9,5 -s 600x400 > "$T/ba.svg"
+	view=0,90,600,400,-1,-1,9,5,0
+	eval_at "$T/before.dm" "$T/b.pts" 0.5 0.9
+	eval_at "$T/after.dm" "$T/a.pts" 0.2
+	$CHECK count "$T/ba.svg" constraints-2 rect 2
+	$CHECK count "$T/ba.svg" constraints-2 circle 2
+	$CHECK mark "$T/ba.svg" $view constraints-2 rect.before "$(point_of "$T/b.pts" 1)" 0.01
+	$CHECK mark "$T/ba.svg" $view constraints-2 rect.before "$(point_of "$T/b.pts" 2)" 0.01
+	$CHECK mark "$T/ba.svg" $view constraints-2 circle.target 4,3.6,0 0.01
+	$CHECK mark "$T/ba.svg" $view constraints-2 circle.target 7.5,0.9,0 0.01
+	$CHECK mark "$T/ba.svg" $view constraints-2 path.deriv "$(point_of "$T/a.pts" 1)" 0.01
+	# both curves drawn, in two colours, both named in the legend
+	"$BIN/dmeval" -n 2001 "$T/before.dm" > "$T/bc.pts"
+	"$BIN/dmeval" -n 2001 "$T/after.dm" > "$T/ac.pts"
+	$CHECK path "$T/ba.svg" $view curve-1 "$T/bc.pts" 0.25
+	$CHECK path "$T/ba.svg" $view curve-2 "$T/ac.pts" 0.25
+	c1=$(grep -o 'id="curve-1" stroke="[^"]*"' "$T/ba.svg")
+	c2=$(grep -o 'id="curve-2" stroke="[^"]*"' "$T/ba.svg")
+	[ "${c1#*stroke}" != "${c2#*stroke}" ]
+	$CHECK text "$T/ba.svg" layer-legend arch
+	$CHECK text "$T/ba.svg" layer-legend before
+	$CHECK text "$T/ba.svg" layer-legend target
+}
+
+@test "dmsvg: a solved curve alone: its own C(T) is the square" {
+	"$BIN/dmsvg" -b -1,-1,9,5 -s 600x400 "$T/after.dm" > "$T/a.svg"
+	eval_at "$T/after.dm" "$T/a.pts" 0.5
+	$CHECK mark "$T/a.svg" 0,90,600,400,-1,-1,9,5,0 constraints-1 rect.before "$(point_of "$T/a.pts" 1)" 0.01
+}
+
+@test "dmsvg: pin at C(T); drag from the point nearest the picked one, in closed form" {
+	cat > "$T/line.dm" <<-'EOF'
+	curve line
+	degree 1
+	cp 0 0 0
+	cp 10 0 0
+	end
+	pin 0.25
+	drag 3 2 0 3 4 0
+	force 0.5 0 -1 0
+	EOF
+	"$BIN/dmsvg" -b -1,-5,11,5 -s 600x500 "$T/line.dm" > "$T/l.svg"
+	view=0,90,600,500,-1,-5,11,5,0
+	$CHECK mark "$T/l.svg" $view constraints-1 rect.before 2.5,0,0 0.01
+	$CHECK mark "$T/l.svg" $view constraints-1 circle.target 2.5,0,0 0.01
+	$CHECK mark "$T/l.svg" $view constraints-1 rect.before 3,0,0 0.01
+	$CHECK mark "$T/l.svg" $view constraints-1 circle.target 3,4,0 0.01
+	$CHECK mark "$T/l.svg" $view constraints-1 path.force 5,0,0 0.01
+	# the force points down: the arrow's tip 40 px below its base
+	grep -q 'class="force" stroke="#404040" d="M 300 250 L 300 290 ' "$T/l.svg"
+}
+
+@test "dmsvg: a bilinear patch is drawn as 9 + 9 iso-parameter lines at k/8" {
+	cat > "$T/patch.dm" <<-'EOF'
+	surface patch
+	degree 1 1
+	size 2 2
+	cp 0 0 0
+	cp 0 1 0
+	cp 2 0 0
+	cp 2 1 0
+	end
+	EOF
+	"$BIN/dmsvg" -b -0.5,-0.5,2.5,1.5 -s 600x400 "$T/patch.dm" > "$T/p.svg"
+	$CHECK count "$T/p.svg" surface-1 path 18
+	# the iso lines, written independently: x = 2k/8 and y = k/8
+	awk 'BEGIN { for (k = 0; k <= 8; k++) {
+		printf "%.17g 0 0\n%.17g 1 0\n\n", 2 * k / 8, 2 * k / 8
+		printf "0 %.17g 0\n2 %.17g 0\n\n", k / 8, k / 8 } }' > "$T/iso.pts"
+	$CHECK paths "$T/p.svg" 0,90,600,400,-0.5,-0.5,2.5,1.5,0 surface-1 "$T/iso.pts" 0.01
+}
+
+@test "dmsvg: a surface of revolution: iso lines at the knots and between, on dmeval's surface" {
+	[ -x "$BIN/dmrevolve" ] || skip "no dmrevolve"
+	"$BIN/dmrevolve" -a y "$T/before.dm" > "$T/rev.dm"
+	"$BIN/dmsvg" -v 30,30 -s 600x600 -b -9,-9,9,9 "$T/rev.dm" > "$T/r.svg"
+	# u knots 0 .3 .7 1 (3 spans, each cut in 3) and v knots at quarters
+	# (4 spans, each cut in 2): u = 0 .1 .2 .3 13/30 17/30 .7 .8 .9 1 and
+	# v = k/8, all of them rows and columns of a 241 x 241 grid
+	"$BIN/dmeval" -n 241,241 "$T/rev.dm" > "$T/grid.pts"
+	run python3 -c '
+import sys
+sys.path.insert(0, sys.argv[1])
+import svgcheck as s
+rows = s.read_pts(sys.argv[3])
+assert len(rows) == 241 and all(len(r) == 241 for r in rows)
+us = [0, 24, 48, 72, 104, 136, 168, 192, 216, 240]
+vs = [30 * k for k in range(9)]
+ref = [rows[i] for i in us] + [[r[j] for r in rows] for j in vs]
+v = s.View("30,30,600,600,-9,-9,9,9,0")
+ref = [[v.pixel(p) for p in poly] for poly in ref]
+doc = s.load(sys.argv[2])
+paths = s.by_id(doc, "surface-1").getElementsByTagName("path")
+assert len(paths) == len(ref), (len(paths), len(ref))
+svg = [poly for e in paths for poly in s.parse_d(e.getAttribute("d"))]
+s.hausdorff(svg, ref, 0.3, "surface-1")
+' "$BATS_TEST_DIRNAME" "$T/r.svg" "$T/grid.pts"
+	echo "$output"
+	[ "$status" -eq 0 ]
+}
+
+@test "dmsvg: the same input gives the same bytes; -o writes them" {
+	cat "$T/before.dm" "$T/after.dm" | "$BIN/dmsvg" -l all -v 10,70 > "$T/1.svg"
+	cat "$T/before.dm" "$T/after.dm" | "$BIN/dmsvg" -l all -v 10,70 > "$T/2.svg"
+	cmp "$T/1.svg" "$T/2.svg"
+	cat "$T/before.dm" "$T/after.dm" > "$T/ba.dm"
+	run "$BIN/dmsvg" -l all -v 10,70 -o "$T/3.svg" "$T/ba.dm"
+	[ "$status" -eq 0 ]
+	[ -z "$output" ]
+	cmp "$T/1.svg" "$T/3.svg"
+}
+
+@test "dmsvg: -l chooses the layers" {
+	"$BIN/dmsvg" -l curve "$T/after.dm" > "$T/a.svg"
+	grep -q 'id="layer-curve"' "$T/a.svg"
+	! grep -q 'id="layer-legend"' "$T/a.svg"
+	! grep -q 'id="layer-constraints"' "$T/a.svg"
+	"$BIN/dmsvg" -l points,knots "$T/after.dm" > "$T/a.svg"
+	! grep -q 'id="layer-curve"' "$T/a.svg"
+	grep -q 'id="layer-points"' "$T/a.svg"
+	grep -q 'id="layer-knots"' "$T/a.svg"
+}
+
+@test "dmsvg: names are escaped in the legend; an unnamed curve is 'curve N'" {
+	sed 's/^curve arch/curve a<b\&c>"d/' "$T/before.dm" > "$T/n.dm"
+	cat "$T/circle.dm" >> "$T/n.dm"
+	"$BIN/dmsvg" "$T/n.dm" > "$T/n.svg"
+	$CHECK text "$T/n.svg" layer-legend 'a<b&c>"d'
+	$CHECK text "$T/n.svg" layer-legend 'curve 2'
+}
+
+@test "dmsvg: an empty stream is an empty picture" {
+	: > "$T/empty.dm"
+	"$BIN/dmsvg" "$T/empty.dm" > "$T/e.svg"
+	$CHECK xml "$T/e.svg"
+}
+
+@test "dmsvg: a deep zoom stays small and within the clipping rectangle" {
+	"$BIN/dmsvg" -s 200x100 -b 3.9,2.9,3.91,2.91 "$T/before.dm" > "$T/z.svg"
+	[ "$(wc -c < "$T/z.svg")" -lt 20000 ]
+	run python3 -c '
+import sys
+sys.path.insert(0, sys.argv[1])
+import svgcheck as s
+doc = s.load(sys.argv[2])
+pts = [p for poly in s.parse_d(s.by_id(doc, "curve-1").getAttribute("d")) for p in poly]
+assert pts, "nothing drawn"
+assert all(-200 <= x <= 400 and -100 <= y <= 200 for x, y in pts), pts
+' "$BATS_TEST_DIRNAME" "$T/z.svg"
+	echo "$output"
+	[ "$status" -eq 0 ]
+}
+
+@test "dmsvg: bad input: exit 1, one diagnostic with file:line, nothing on stdout" {
+	printf 'curve a\ndegree 1\nbogus 1 2\ncp 0 0 0\ncp 1 0 0\nend\n' > "$T/bad.dm"
+	run --separate-stderr "$BIN/dmsvg" "$T/bad.dm"
+	[ "$status" -eq 1 ]
+	[ -z "$output" ]
+	[ "$(printf '%s\n' "$stderr" | wc -l)" -eq 1 ]
+	[[ "$stderr" == "dmsvg: $T/bad.dm:3: "* ]]
+	# a constraint outside the domain
+	printf 'curve a\ndegree 1\ncp 0 0 0\ncp 1 0 0\nend\npoint 2 0 0 0\n' > "$T/bad2.dm"
+	run --separate-stderr "$BIN/dmsvg" "$T/bad2.dm"
+	[ "$status" -eq 1 ]
+	[ -z "$output" ]
+	[[ "$stderr" == "dmsvg: $T/bad2.dm:6: "* ]]
+	# from standard input, and -o leaves no file behind
+	run --separate-stderr sh -c "\"$BIN/dmsvg\" -o \"$T/out.svg\" < \"$T/bad.dm\""
+	[ "$status" -eq 1 ]
+	[[ "$stderr" == "dmsvg: <stdin>:3: "* ]]
+	[ ! -e "$T/out.svg" ]
+}
+
+@test "dmsvg: usage errors exit 2; -h prints the usage" {
+	for args in "-s 0x10" "-s 640" "-s 640x20001" "-b 1,0,0,1" "-b 0,0,1" \
+	    "-l bogus" "-l curve,,knots" "-v 1" "-v 1,nan" "-x"; do
+		run --separate-stderr "$BIN/dmsvg" $args "$T/helix.dm"
+		echo "$args: $status"
+		[ "$status" -eq 2 ]
+		[ -z "$output" ]
+	done
+	run "$BIN/dmsvg" "$T/helix.dm" "$T/helix.dm"
+	[ "$status" -eq 2 ]
+	run "$BIN/dmsvg" -h
+	[ "$status" -eq 0 ]
+	[[ "$output" == usage:* ]]
+}
