@@ -18,12 +18,15 @@ static const char usage_text[] =
 
 /* -n N or -n NU,NV: points per knot span. */
 static int
-parse_n(char *s, struct dxf_opts *opt)
+parse_n(const char *arg, struct dxf_opts *opt)
 {
-	char *comma = strchr(s, ',');
+	char s[64], *comma;
 	long a, b;
 
-	if (comma != NULL)
+	if (strlen(arg) >= sizeof s)
+		return -1;
+	strcpy(s, arg);
+	if ((comma = strchr(s, ',')) != NULL)
 		*comma = '\0';
 	if (cli_int(s, 1, MAXPER, &a) < 0)
 		return -1;
@@ -58,15 +61,18 @@ main(int argc, char *argv[])
 		case 'n':
 			if (parse_n(optarg, &opt) < 0)
 				cli_usage(usage_text,
-				    "-n wants N or NU,NV, whole numbers from 1 to %ld", MAXPER);
+				    "-n %s: not N or NU,NV, whole numbers from 1 to 1000000", optarg);
 			break;
 		case 'e':
 			if (cli_double(optarg, &opt.tol) < 0 || !(opt.tol > 0))
 				cli_usage(usage_text,
-				    "-e wants a chord-height tolerance above 0, not %s", optarg);
+				    "-e %s: not a chord height above 0", optarg);
 			break;
 		case 'o':
 			outpath = optarg;
+			break;
+		case 'h':
+			cli_help(usage_text);
 			break;
 		default:
 			cli_usage(usage_text, NULL);

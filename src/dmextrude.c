@@ -33,12 +33,14 @@ main(int argc, char *argv[])
 		switch (ch) {
 		case 'd':
 			if (cli_doubles(optarg, 3, d) < 0)
-				cli_usage(usage_text,
-				    "-d wants three numbers DX,DY,DZ, not %s", optarg);
+				cli_usage(usage_text, "-d %s: not DX,DY,DZ", optarg);
 			have_d = 1;
 			break;
 		case 'o':
 			outpath = optarg;
+			break;
+		case 'h':
+			cli_help(usage_text);
 			break;
 		default:
 			cli_usage(usage_text, NULL);
@@ -47,7 +49,7 @@ main(int argc, char *argv[])
 	argc -= optind;
 	argv += optind;
 	if (!have_d)
-		cli_usage(usage_text, "-d is required");
+		cli_usage(usage_text, "-d DX,DY,DZ is required");
 	if (argc > 1)
 		cli_usage(usage_text, "one input file at most");
 	if (extrude_check(d, &e) < 0)

@@ -49,7 +49,7 @@ main(int argc, char *argv[])
 		switch (ch) {
 		case 'a':
 			if (strlen(optarg) != 1 || strchr("xyz", optarg[0]) == NULL)
-				usage("-a wants x, y or z, not %s", optarg);
+				usage("-a %s: not x, y or z", optarg);
 			memset(ax.o, 0, sizeof ax.o);
 			memset(ax.d, 0, sizeof ax.d);
 			ax.d[optarg[0] - 'x'] = 1;
@@ -57,17 +57,20 @@ main(int argc, char *argv[])
 			break;
 		case 'A':
 			if (cli_doubles(optarg, 6, v) < 0)
-				usage("-A wants six numbers X,Y,Z,DX,DY,DZ, not %s", optarg);
+				usage("-A %s: not X,Y,Z,DX,DY,DZ", optarg);
 			memcpy(ax.o, v, sizeof ax.o);
 			memcpy(ax.d, v + 3, sizeof ax.d);
 			axes++;
 			break;
 		case 't':
 			if (cli_double(optarg, &ax.degrees) < 0)
-				usage("-t wants an angle in degrees, not %s", optarg);
+				usage("-t %s: not an angle in degrees", optarg);
 			break;
 		case 'o':
 			outpath = optarg;
+			break;
+		case 'h':
+			cli_help(usage_text);
 			break;
 		default:
 			cli_usage(usage_text, NULL);
@@ -76,7 +79,7 @@ main(int argc, char *argv[])
 	argc -= optind;
 	argv += optind;
 	if (axes > 1)
-		usage("%s", "give one axis: -a or -A, once");
+		usage("%s", "one axis only: -a or -A, once");
 	if (argc > 1)
 		usage("%s", "one input file at most");
 	if (revolve_check(ax.o, ax.d, ax.degrees, &e) < 0)
