@@ -7,7 +7,8 @@ bats_require_minimum_version 1.5.0
 
 setup() {
 	: "${BIN:=$BATS_TEST_DIRNAME/../bin}"
-	CHECK="python3 $BATS_TEST_DIRNAME/svgcheck.py"
+	if [ -x /usr/bin/python3 ]; then PY=/usr/bin/python3; else PY=python3; fi
+	CHECK="$PY $BATS_TEST_DIRNAME/svgcheck.py"
 	T=$BATS_TEST_TMPDIR
 	# a non-planar cubic with uneven knots
 	cat > "$T/helix.dm" <<-'EOF'
@@ -127,7 +128,7 @@ point_of() {
 	$CHECK path "$T/c.svg" 0,90,640,480,-1,-1,1,1,24 curve-1 "$T/c.pts" 0.25
 	# the extremes, in closed form: 320 +- 216, 240 +- 216
 	tr ' ' '\n' < "$T/c.svg" | grep -q '^536$'
-	run python3 -c '
+	run $PY -c '
 import sys, xml.dom.minidom, math
 d = xml.dom.minidom.parse(sys.argv[1])
 p = [e for e in d.getElementsByTagName("path") if e.getAttribute("id") == "curve-1"][0]
@@ -242,7 +243,7 @@ assert min(y for x, y in pts) == 24 and max(y for x, y in pts) == 456
 	# (4 spans, each cut in 2): u = 0 .1 .2 .3 13/30 17/30 .7 .8 .9 1 and
 	# v = k/8, all of them rows and columns of a 241 x 241 grid
 	"$BIN/dmeval" -n 241,241 "$T/rev.dm" > "$T/grid.pts"
-	run python3 -c '
+	run $PY -c '
 import sys
 sys.path.insert(0, sys.argv[1])
 import svgcheck as s
@@ -302,7 +303,7 @@ s.hausdorff(svg, ref, 0.3, "surface-1")
 @test "dmsvg: a deep zoom stays small and within the clipping rectangle" {
 	"$BIN/dmsvg" -s 200x100 -b 3.9,2.9,3.91,2.91 "$T/before.dm" > "$T/z.svg"
 	[ "$(wc -c < "$T/z.svg")" -lt 20000 ]
-	run python3 -c '
+	run $PY -c '
 import sys
 sys.path.insert(0, sys.argv[1])
 import svgcheck as s

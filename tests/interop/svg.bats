@@ -1,0 +1,83 @@
+#!/usr/bin/env bats
+# dmsvg's pictures read by a real SVG renderer: librsvg's rsvg-convert
+# (Debian librsvg2-bin).  The PNG it makes is decoded by a small helper
+# (tests/interop/pngcheck.py, Python's zlib) and sampled where dmeval and
+# the view transform of dmsvg(1) say the curve is.
+
+bats_require_minimum_version 1.5.0
+
+setup() {
+	command -v rsvg-convert >/dev/null || skip "rsvg-convert is not installed (Debian: librsvg2-bin)"
+	: "${BIN:=$BATS_TEST_DIRNAME/../../bin}"
+	if [ -x /usr/bin/python3 ]; then PY=/usr/bin/python3; else PY=python3; fi
+	PNG="$PY $BATS_TEST_DIRNAME/pngcheck.py"
+	T=$BATS_TEST_TMPDIR
+	cat > "$T/circle.dm" <<-'EOF'
+	curve circle
+	degree 2
+	knots 0 0 0 0.25 0.25 0.5 0.5 0.75 0.75 1 1 1
+	cp 1 0 0 1
+	cp 1 1 0 0.70710678118654757
+	cp 0 1 0 1
+	cp -1 1 0 0.70710678118654757
+	cp -1 0 0 1
+	cp -1 -1 0 0.70710678118654757
+	cp 0 -1 0 1
+	cp 1 -1 0 0.70710678118654757
+	cp 1 0 0 1
+	end
+	EOF
+	cat > "$T/helix.dm" <<-'EOF'
+	curve helix
+	degree 3
+	knots 0 0 0 0 0.2 0.5 0.6 1 1 1 1
+	cp 1 0 0
+	cp 1 1 0.5
+	cp 0 1.5 1
+	cp -1 1 1.5
+	cp -1 0 2
+	cp 0 -1 2.5
+	cp 1 -0.5 3
+	end
+	point 0.5 0 1 1.2
+	EOF
+}
+
+@test "svg interop: rsvg-convert draws the circle where dmeval puts it, and nothing elsewhere" {
+	"$BIN/dmsvg" -l curve -s 400x400 "$T/circle.dm" > "$T/c.svg"
+	run --separate-stderr rsvg-convert -f png -o "$T/c.png" "$T/c.svg"
+	[ "$status" -eq 0 ]
+	[ -z "$stderr" ]
+	"$BIN/dmeval" -n 2000 "$T/circle.dm" > "$T/c.pts"
+	# fitted window [-1,1]^2, margin 20: radius 180 px about (200, 200)
+	$PNG on "$T/c.png" 0,90,400,400,-1,-1,1,1,20 "$T/c.pts"
+	$PNG off "$T/c.png" 200,200 40,40 360,40 40,360 360,360 200,150 250,200
+	$PNG ink "$T/c.png" 0.03
+}
+
+@test "svg interop: a 3D curve seen at 30,40 in a window, with all layers" {
+	"$BIN/dmsvg" -l all -v 30,40 -s 500x400 -b -3,-2,3,4 "$T/helix.dm" > "$T/h.svg"
+	run --separate-stderr rsvg-convert -f png -o "$T/h.png" "$T/h.svg"
+	[ "$status" -eq 0 ]
+	[ -z "$stderr" ]
+	"$BIN/dmeval" -n 2000 "$T/helix.dm" > "$T/h.pts"
+	$PNG on "$T/h.png" 30,40,500,400,-3,-2,3,4,0 "$T/h.pts"
+	$PNG ink "$T/h.png" 0.2
+}
+
+@test "svg interop: a surface wireframe renders" {
+	[ -x "$BIN/dmrevolve" ] || skip "no dmrevolve"
+	"$BIN/dmrevolve" -a z "$T/helix.dm" | "$BIN/dmsvg" -l all -v 20,30 > "$T/s.svg"
+	run --separate-stderr rsvg-convert -f png -o "$T/s.png" "$T/s.svg"
+	[ "$status" -eq 0 ]
+	[ -z "$stderr" ]
+	$PNG ink "$T/s.png" 0.5
+}
+
+@test "svg interop: the pixel check fails on a picture without the curve" {
+	"$BIN/dmsvg" -l knots -s 400x400 "$T/circle.dm" > "$T/k.svg"
+	rsvg-convert -f png -o "$T/k.png" "$T/k.svg"
+	"$BIN/dmeval" -n 2000 "$T/circle.dm" > "$T/c.pts"
+	run $PNG on "$T/k.png" 0,90,400,400,-1,-1,1,1,20 "$T/c.pts"
+	[ "$status" -eq 1 ]
+}
