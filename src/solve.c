@@ -622,11 +622,26 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	 * (so all four coordinates share the rows and the factorisation).
 	 */
 	if (rational) {
+		/*
+		 * In absolute mode solve for w - wbar, wbar the first point
+		 * constraint's weight: constants cost no energy (K 1 = 0), so
+		 * equal constraint weights give equal control weights exactly,
+		 * not to the penalty system's rounding.
+		 */
+		double wbar = 0;
+
+		for (k = 0; k < m && !o->rest; k++)
+			if (r->con[k].order == 0) {
+				wbar = r->con[k].w;
+				break;
+			}
 		for (k = 0; k < m; k++)
-			tgt[k] = r->con[k].order == 0 ? r->con[k].w :
+			tgt[k] = r->con[k].order == 0 ? r->con[k].w - wbar :
 			    col_deriv(n, p, c->U, Ph0 + 3 * (size_t)n, r->con[k].t, r->con[k].order);
 		coord(&s, NULL, tgt, o->rest ? Ph0 + 3 * (size_t)n : NULL, tt,
 		    D + 3 * (size_t)n, Ph + 3 * (size_t)n);
+		for (i = 0; i < n; i++)
+			Ph[3 * (size_t)n + i] += wbar;
 		for (i = 0; i < n; i++)
 			if (!(Ph[3 * (size_t)n + i] > 0)) {
 				char list[160];

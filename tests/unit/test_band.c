@@ -8,6 +8,8 @@
 
 #include "band.h"
 
+#include "brute.h"
+
 static int failed;
 
 static void
@@ -34,40 +36,6 @@ dense(int n, int p, const double *a, double *A)
 	for (i = 0; i < n; i++)
 		for (j = 0; j < n; j++)
 			A[i * n + j] = band_get(n, p, a, i, j);
-}
-
-/* Solve A x = b densely by Gaussian elimination with partial pivoting. */
-static void
-gauss(int n, double *A, double *b)
-{
-	int i, j, k, piv;
-	double t;
-
-	for (k = 0; k < n; k++) {
-		piv = k;
-		for (i = k + 1; i < n; i++)
-			if (fabs(A[i * n + k]) > fabs(A[piv * n + k]))
-				piv = i;
-		for (j = 0; j < n; j++) {
-			t = A[k * n + j];
-			A[k * n + j] = A[piv * n + j];
-			A[piv * n + j] = t;
-		}
-		t = b[k];
-		b[k] = b[piv];
-		b[piv] = t;
-		for (i = k + 1; i < n; i++) {
-			t = A[i * n + k] / A[k * n + k];
-			for (j = k; j < n; j++)
-				A[i * n + j] -= t * A[k * n + j];
-			b[i] -= t * b[k];
-		}
-	}
-	for (i = n - 1; i >= 0; i--) {
-		for (j = i + 1; j < n; j++)
-			b[i] -= A[i * n + j] * b[j];
-		b[i] /= A[i * n + i];
-	}
 }
 
 /* The exact 1-norm condition number, densely: columns of A^-1 one by one. */

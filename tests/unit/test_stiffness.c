@@ -12,6 +12,8 @@
 #include "dmlimits.h"
 #include "stiffness.h"
 
+#include "brute.h"
+
 static int failed;
 
 static void
@@ -20,52 +22,6 @@ check(int ok, const char *what)
 	printf("%s - %s\n", ok ? "ok" : "not ok", what);
 	if (!ok)
 		failed = 1;
-}
-
-/* d-th derivative of N_i at u, 0 outside its support. */
-static double
-nder(int n, int p, const double *U, int i, int d, double u)
-{
-	double ders[3 * (DM_MAXDEG + 1)];
-	int s = find_span(n, p, u, U);
-
-	if (i < s - p || i > s || d > p)
-		return 0;
-	basis_ders(s, u, p, d, U, ders);
-	return ders[d * (p + 1) + i - (s - p)];
-}
-
-/*
- * Brute force: composite Simpson with M panels on every span (the basis is
- * smooth inside a span, so the error is O(h^4) of the integrand).
- */
-static double
-brute(int n, int p, const double *U, int i, int j, double al, double be, double ga)
-{
-	int s, k, M = 400;
-	double sum = 0, a, b, h, u, f, wk;
-
-	for (s = p; s < n; s++) {
-		a = U[s];
-		b = U[s + 1];
-		if (!(b > a))
-			continue;
-		h = (b - a) / (2 * M);
-		for (k = 0; k <= 2 * M; k++) {
-			/* Nudge the span ends inward so find_span picks this span. */
-			u = a + h * k;
-			if (k == 0)
-				u = a + 1e-13 * (b - a);
-			if (k == 2 * M)
-				u = b - 1e-13 * (b - a);
-			f = al * nder(n, p, U, i, 1, u) * nder(n, p, U, j, 1, u)
-			    + be * nder(n, p, U, i, 2, u) * nder(n, p, U, j, 2, u)
-			    + ga * nder(n, p, U, i, 0, u) * nder(n, p, U, j, 0, u);
-			wk = (k == 0 || k == 2 * M) ? 1 : (k % 2 ? 4 : 2);
-			sum += wk * f * h / 3;
-		}
-	}
-	return sum;
 }
 
 static double
