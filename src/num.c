@@ -102,7 +102,11 @@ flog2pow10(int e)
 
 /*
  * Round to odd of g cp / 2^128, g = ghi 2^64 + glo: the floor, with its
- * lowest bit set when the quotient is not an integer.
+ * lowest bit set when the quotient is not an integer.  As in the paper the
+ * low half of glo cp is dropped: where 10^-k 2^-r is an integer (g = it
+ * + 1, k <= 0 small, glo = 1) that is what makes an integral quotient come
+ * out integral, and elsewhere the quotient is far enough from an integer
+ * for the dropped < 2^-64 not to matter.
  */
 static uint64_t
 rop(uint64_t ghi, uint64_t glo, uint64_t cp)
@@ -113,14 +117,14 @@ rop(uint64_t ghi, uint64_t glo, uint64_t cp)
 	y1 = mul64(ghi, cp, &y0);
 	z = y0 + x1;
 	y1 += z < x1;
-	return y1 | ((z | x0) != 0);
+	return y1 | (z != 0);
 }
 
 /*
  * The shortest decimal f 10^*e10 in the rounding interval of c 2^q, the
  * closest to c 2^q among those (the even one on a tie).  Schubfach with
  * g in [2^127, 2^128]: r = flog2pow10(-k) - 127, so the scaled values
- * 4 x 10^-k = g (4c 2^h) / 2^128 need h = q + flog2pow10(-k) + 1, in [0, 3].
+ * 4 x 10^-k = g (4c 2^h) / 2^128 need h = q + flog2pow10(-k) + 1, in [1, 8]: cb << h < 2^63.
  */
 static uint64_t
 shortest(int q, uint64_t c, int *e10)
