@@ -514,7 +514,8 @@ stiffness_line(struct parser *ps)
 	if (strcmp(kw, "row") == 0) {
 		if (!ps->have_band)
 			return dm_errf(ps->e, FILE_LINE(ps), "row record before the band record");
-		if (ntok(ps) < 2 || integer(ps, 1, 0, k->n - 1, "row index", &i) < 0)
+		if (want_tokens(ps, 2, LINES_MAXTOK, "row I K(I,I) ... K(I,I+P)") < 0 ||
+		    integer(ps, 1, 0, k->n - 1, "row index", &i) < 0)
 			return -1;
 		if (i != ps->nrows)
 			return dm_errf(ps->e, FILE_LINE(ps), "row %ld out of order, expected row %d",
