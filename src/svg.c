@@ -332,65 +332,77 @@ text_chars(const char *s)
 	return count;
 }
 
-/* ---- polylines: clipped to a generous rectangle around the picture ---- */
+/* ---- sinks: where the geometry goes ---- */
+
+struct rect {
+	double x0, y0, x1, y1;
+};
+
+enum sink_mode {
+	SINK_FIT,	/* grow a bounding box, in view coordinates */
+	SINK_DRAW,	/* write a path element, in pixels */
+	SINK_COUNT	/* count the pieces that fall in boxes, in pixels */
+};
+
+#define NCORNER 4
 
 /*
- * A sink takes the points of one polyline.  In fitting mode it grows a
- * bounding box in view coordinates; in drawing mode it writes a path in
- * pixels, clipped to [-W, 2W] x [-H, 2H] (so that a zoomed picture keeps
- * its coordinates within what renderers hold exactly, and small), and it
- * opens the path element only when something is visible.
+ * A sink takes the points of polylines (and, through sink_point, single
+ * points).  Drawing, it writes a path in pixels clipped to [-W, 2W] x
+ * [-H, 2H] (so that a zoomed picture keeps its coordinates within what
+ * renderers hold exactly, and small), and opens the path element only
+ * when something is visible.
  */
 struct sink {
+	enum sink_mode mode;
 	const struct svg_view *v;
-	struct dm_out *o;	/* NULL: fitting */
-	struct bbox *bb;
 	double tol;		/* sampling tolerance in the sink's units */
+	struct dm_out *o;	/* SINK_DRAW */
 	const char *open;	/* element start, written before the first point */
 	int opened;
+	long long last[2];	/* last point written, in 1/100 pixel */
+	int npts;		/* points on the current line of d */
+	struct rect clip;
+	struct bbox *bb;	/* SINK_FIT */
+	const struct rect *box;	/* SINK_COUNT: NCORNER boxes and their counts */
+	long *hits;
 	int have_prev;
 	double prev[2];		/* last point given, unclipped */
 	int pen;		/* the path ends at prev */
-	long long last[2];	/* last point written, in 1/100 pixel */
-	int npts;		/* points on the current line of d */
-	double cx0, cy0, cx1, cy1;	/* clip rectangle */
 };
 
 static void
-sink_init(struct sink *k, const struct svg_view *v, struct dm_out *o,
-    struct bbox *bb, double tol, const char *open)
+sink_init(struct sink *k, enum sink_mode mode, const struct svg_view *v, double tol)
 {
 	memset(k, 0, sizeof *k);
+	k->mode = mode;
 	k->v = v;
-	k->o = o;
-	k->bb = bb;
 	k->tol = tol;
-	k->open = open;
-	k->cx0 = -v->width;
-	k->cy0 = -v->height;
-	k->cx1 = 2.0 * v->width;
-	k->cy1 = 2.0 * v->height;
+	k->clip.x0 = -v->width;
+	k->clip.y0 = -v->height;
+	k->clip.x1 = 2.0 * v->width;
+	k->clip.y1 = 2.0 * v->height;
 }
 
 /* A world point in the sink's units (view coordinates or pixels). */
 static void
 sink_map(const struct sink *k, const double p[3], double xy[2])
 {
-	if (k->o)
-		svg_pixel(k->v, p, xy);
-	else
+	if (k->mode == SINK_FIT)
 		svg_project(k->v, p, xy);
+	else
+		svg_pixel(k->v, p, xy);
 }
 
-/* Liang-Barsky: clip a + s (b - a), s in [0, 1]; 0 when nothing is left. */
+/* Liang-Barsky: clip a + s (b - a), s in [0, 1], to r; 0 when nothing is left. */
 static int
-clip_segment(const struct sink *k, const double a[2], const double b[2],
+clip_segment(const struct rect *rc, const double a[2], const double b[2],
     double ca[2], double cb[2])
 {
 	double s0 = 0, s1 = 1, d[2] = { b[0] - a[0], b[1] - a[1] };
 	double pq[4][2] = {
-		{ -d[0], a[0] - k->cx0 }, { d[0], k->cx1 - a[0] },
-		{ -d[1], a[1] - k->cy0 }, { d[1], k->cy1 - a[1] }
+		{ -d[0], a[0] - rc->x0 }, { d[0], rc->x1 - a[0] },
+		{ -d[1], a[1] - rc->y0 }, { d[1], rc->y1 - a[1] }
 	};
 	int i;
 
@@ -444,20 +456,34 @@ sink_put(struct sink *k, int cmd, const double xy[2])
 	k->last[1] = q[1];
 }
 
+/* The segment prev-xy, counted in every box it meets. */
+static void
+count_segment(struct sink *k, const double a[2], const double b[2])
+{
+	double ca[2], cb[2];
+	int i;
+
+	for (i = 0; i < NCORNER; i++)
+		if (clip_segment(&k->box[i], a, b, ca, cb))
+			k->hits[i]++;
+}
+
 /* The next point of the polyline, already in the sink's units. */
 static void
 sink_xy(struct sink *k, const double xy[2])
 {
 	double ca[2], cb[2];
 
-	if (k->o == NULL) {
+	if (k->mode == SINK_FIT) {
 		bbox_add(k->bb, xy);
 		return;
 	}
 	if (!k->have_prev) {
 		k->have_prev = 1;
 		k->pen = 0;
-	} else if (clip_segment(k, k->prev, xy, ca, cb)) {
+	} else if (k->mode == SINK_COUNT) {
+		count_segment(k, k->prev, xy);
+	} else if (clip_segment(&k->clip, k->prev, xy, ca, cb)) {
 		if (!k->pen)
 			sink_put(k, 'M', ca);
 		sink_put(k, 'L', cb);
@@ -468,22 +494,42 @@ sink_xy(struct sink *k, const double xy[2])
 	k->prev[1] = xy[1];
 }
 
-/* A polyline of one point only draws nothing; start the next one. */
 static void
-sink_break(struct sink *k)
+sink_end(struct sink *k)
 {
+	if (k->mode == SINK_DRAW && k->opened)
+		out_str(k->o, "\"/>\n");
+	k->opened = 0;
+	k->npts = 0;
 	k->have_prev = 0;
 	k->pen = 0;
 }
 
+/* A single point (a marker) of the world, when fitting or counting. */
 static void
-sink_end(struct sink *k)
+sink_point(struct sink *k, const double p[3])
 {
-	if (k->o && k->opened)
-		out_str(k->o, "\"/>\n");
-	k->opened = 0;
-	k->npts = 0;
-	sink_break(k);
+	double xy[2];
+
+	sink_map(k, p, xy);
+	sink_xy(k, xy);
+	if (k->mode == SINK_COUNT)
+		count_segment(k, xy, xy);
+	sink_end(k);
+}
+
+/* A segment from world point p along the pixel vector d, when counting. */
+static void
+sink_arrow(struct sink *k, const double p[3], const double d[2])
+{
+	double a[2], b[2];
+
+	if (k->mode != SINK_COUNT)
+		return;
+	sink_map(k, p, a);
+	b[0] = a[0] + d[0];
+	b[1] = a[1] + d[1];
+	count_segment(k, a, b);
 }
 
 /* ---- what is sampled: a curve, or an iso-parameter line of a surface ---- */
@@ -528,12 +574,14 @@ seg_dist(const double m[2], const double a[2], const double b[2])
 static int
 outside(const struct sink *k, const double a[2], const double m[2], const double b[2])
 {
-	if (k->o == NULL)
+	const struct rect *c = &k->clip;
+
+	if (k->mode == SINK_FIT)
 		return 0;
-	return (a[0] < k->cx0 && m[0] < k->cx0 && b[0] < k->cx0) ||
-	    (a[0] > k->cx1 && m[0] > k->cx1 && b[0] > k->cx1) ||
-	    (a[1] < k->cy0 && m[1] < k->cy0 && b[1] < k->cy0) ||
-	    (a[1] > k->cy1 && m[1] > k->cy1 && b[1] > k->cy1);
+	return (a[0] < c->x0 && m[0] < c->x0 && b[0] < c->x0) ||
+	    (a[0] > c->x1 && m[0] > c->x1 && b[0] > c->x1) ||
+	    (a[1] < c->y0 && m[1] < c->y0 && b[1] < c->y0) ||
+	    (a[1] > c->y1 && m[1] > c->y1 && b[1] > c->y1);
 }
 
 /*
@@ -649,6 +697,13 @@ struct mark {
 	double a[3], b[3];
 };
 
+/* Two names are the same, and two absent names too. */
+static int
+same_name(const char *a, const char *b)
+{
+	return (a == NULL && b == NULL) || (a && b && strcmp(a, b) == 0);
+}
+
 /*
  * The curve as it was before the manipulation: the nearest earlier curve
  * of the stream with the same name (cat before.dm after.dm), else the
@@ -658,55 +713,150 @@ struct mark {
 static const struct dm_curve *
 before_curve(const struct dm_doc *doc, int i)
 {
-	const char *name = doc->obj[i].curve.name;
-	const char *other;
 	int j;
 
-	for (j = i - 1; j >= 0; j--) {
-		if (doc->obj[j].kind != DM_OBJ_CURVE)
-			continue;
-		other = doc->obj[j].curve.name;
-		if ((name == NULL && other == NULL) ||
-		    (name && other && strcmp(name, other) == 0))
+	for (j = i - 1; j >= 0; j--)
+		if (doc->obj[j].kind == DM_OBJ_CURVE &&
+		    same_name(doc->obj[j].curve.name, doc->obj[i].curve.name))
 			return &doc->obj[j].curve;
-	}
 	return &doc->obj[i].curve;
+}
+
+static enum mark_kind
+mark_kind(const struct dm_record *r)
+{
+	if (r->kind == DM_REC_FORCE)
+		return MARK_FORCE;
+	if (r->kind == DM_REC_PIN || r->kind == DM_REC_DRAG || r->order == 0)
+		return MARK_PAIR;
+	return MARK_DERIV;
 }
 
 static void
 record_mark(const struct dm_curve *now, const struct dm_curve *before,
     const struct dm_record *r, struct mark *m)
 {
-	double t;
-
 	memset(m, 0, sizeof *m);
-	switch (r->kind) {
-	case DM_REC_PIN:
-		m->kind = MARK_PAIR;
+	m->kind = mark_kind(r);
+	memcpy(m->b, r->x, sizeof m->b);
+	if (r->kind == DM_REC_PIN) {
 		curve_point(before, r->t, m->a);
 		memcpy(m->b, m->a, sizeof m->b);
-		return;
-	case DM_REC_DRAG:
-		m->kind = MARK_PAIR;
-		t = curve_invert(before, r->from, NULL);
-		curve_point(before, t, m->a);
-		memcpy(m->b, r->x, sizeof m->b);
-		return;
-	case DM_REC_FORCE:
-		m->kind = MARK_FORCE;
+	} else if (r->kind == DM_REC_DRAG)
+		curve_point(before, curve_invert(before, r->from, NULL), m->a);
+	else if (m->kind == MARK_PAIR)
+		curve_point(before, r->t, m->a);
+	else
 		curve_point(now, r->t, m->a);
-		memcpy(m->b, r->x, sizeof m->b);
-		return;
-	default:
-		if (r->order == 0) {
-			m->kind = MARK_PAIR;
-			curve_point(before, r->t, m->a);
-		} else {
-			m->kind = MARK_DERIV;
-			curve_point(now, r->t, m->a);
+}
+
+/* Which kinds of marks the records draw, for the legend. */
+enum { SEEN_PAIR = 1, SEEN_DERIV = 2, SEEN_FORCE = 4 };
+
+static int
+marks_seen(const struct dm_doc *doc)
+{
+	int i, j, seen = 0;
+
+	for (i = 0; i < doc->nobj; i++) {
+		for (j = 0; j < doc->obj[i].nrec; j++) {
+			switch (mark_kind(&doc->obj[i].rec[j])) {
+			case MARK_PAIR:
+				seen |= SEEN_PAIR;
+				break;
+			case MARK_DERIV:
+				seen |= SEEN_DERIV;
+				break;
+			default:
+				seen |= SEEN_FORCE;
+				break;
+			}
 		}
-		memcpy(m->b, r->x, sizeof m->b);
-		return;
+	}
+	return seen;
+}
+
+/* ---- everything a picture draws, into one sink ---- */
+
+/* A polyline through n points P, P + 4 step, ... (a control polygon). */
+static void
+trace_polyline(struct sink *k, const double *P, long n, long step)
+{
+	double xy[2];
+	long i;
+
+	for (i = 0; i < n; i++) {
+		sink_map(k, P + 4 * i * step, xy);
+		sink_xy(k, xy);
+	}
+	sink_end(k);
+}
+
+static void
+trace_points(struct sink *k, const double *P, long n)
+{
+	long i;
+
+	for (i = 0; i < n; i++)
+		sink_point(k, P + 4 * i);
+}
+
+/*
+ * The geometry of the layers, for fitting (the bounding box) and for
+ * placing the legend (what lies under each corner).  Knot ticks lie on
+ * the curve; arrows count only in pixels.
+ */
+static void
+trace(struct sink *k, const struct dm_doc *doc, int layers)
+{
+	const struct dm_curve *before;
+	struct mark m;
+	double d[2], len;
+	long a;
+	int i, j;
+
+	for (i = 0; i < doc->nobj; i++) {
+		const struct dm_object *ob = &doc->obj[i];
+		const struct dm_surface *s = &ob->surface;
+
+		if (ob->kind == DM_OBJ_SURFACE) {
+			if (layers & SVG_SURFACE) {
+				sample_isolines(s, 0, k);
+				sample_isolines(s, 1, k);
+			}
+			if (layers & SVG_POLYGON) {
+				for (a = 0; a < s->nu; a++)
+					trace_polyline(k, s->P + 4 * a * s->nv, s->nv, 1);
+				for (a = 0; a < s->nv; a++)
+					trace_polyline(k, s->P + 4 * a, s->nu, s->nv);
+			}
+			if (layers & SVG_POINTS)
+				trace_points(k, s->P, (long)s->nu * s->nv);
+			continue;
+		}
+		if (layers & (SVG_CURVE | SVG_KNOTS))
+			sample_curve(&ob->curve, k);
+		if (layers & SVG_POLYGON)
+			trace_polyline(k, ob->curve.P, ob->curve.n, 1);
+		if (layers & SVG_POINTS)
+			trace_points(k, ob->curve.P, ob->curve.n);
+		if (!(layers & SVG_CONSTRAINTS) || ob->nrec == 0)
+			continue;
+		before = before_curve(doc, i);
+		for (j = 0; j < ob->nrec; j++) {
+			record_mark(&ob->curve, before, &ob->rec[j], &m);
+			sink_point(k, m.a);
+			if (m.kind == MARK_PAIR) {
+				sink_point(k, m.b);
+				continue;
+			}
+			pixel_dir(k->v, m.b, d);
+			if ((len = hypot(d[0], d[1])) > 0) {
+				d[0] *= ARROW_LEN / len;
+				d[1] *= ARROW_LEN / len;
+				sink_arrow(k, m.a, d);
+			}
+		}
 	}
 }
 
@@ -729,9 +879,7 @@ svg_fit(struct svg_view *v, const struct dm_doc *doc, int layers)
 {
 	struct bbox hull = { 0, 0, 0, 0, 1 }, box = { 0, 0, 0, 0, 1 };
 	struct sink k;
-	struct mark m;
-	double xy[2], tol;
-	int i, j;
+	int i;
 
 	if (v->windowed)
 		return;
@@ -745,37 +893,10 @@ svg_fit(struct svg_view *v, const struct dm_doc *doc, int layers)
 			add_points(&hull, v, ob->surface.P,
 			    (long)ob->surface.nu * ob->surface.nv);
 	}
-	tol = hull.empty ? 0 : 1e-4 * fmax(hull.x1 - hull.x0, hull.y1 - hull.y0);
-	sink_init(&k, v, NULL, &box, tol, NULL);
-	for (i = 0; i < doc->nobj; i++) {
-		const struct dm_object *ob = &doc->obj[i];
-
-		if (ob->kind == DM_OBJ_SURFACE) {
-			if (layers & SVG_SURFACE) {
-				sample_isolines(&ob->surface, 0, &k);
-				sample_isolines(&ob->surface, 1, &k);
-			}
-			if (layers & (SVG_POLYGON | SVG_POINTS))
-				add_points(&box, v, ob->surface.P,
-				    (long)ob->surface.nu * ob->surface.nv);
-			continue;
-		}
-		if (layers & (SVG_CURVE | SVG_KNOTS))
-			sample_curve(&ob->curve, &k);
-		if (layers & (SVG_POLYGON | SVG_POINTS))
-			add_points(&box, v, ob->curve.P, ob->curve.n);
-		if (!(layers & SVG_CONSTRAINTS))
-			continue;
-		for (j = 0; j < ob->nrec; j++) {
-			record_mark(&ob->curve, before_curve(doc, i), &ob->rec[j], &m);
-			svg_project(v, m.a, xy);
-			bbox_add(&box, xy);
-			if (m.kind == MARK_PAIR) {
-				svg_project(v, m.b, xy);
-				bbox_add(&box, xy);
-			}
-		}
-	}
+	sink_init(&k, SINK_FIT, v, hull.empty ? 0 :
+	    1e-4 * fmax(hull.x1 - hull.x0, hull.y1 - hull.y0));
+	k.bb = &box;
+	trace(&k, doc, layers);
 	if (box.empty)
 		return;		/* nothing drawn: the default window */
 	v->x0 = box.x0;
@@ -819,20 +940,24 @@ path_open(char *buf, size_t size, const char *kind, int i)
 	return buf;
 }
 
+/* A sink that writes path elements beginning with open. */
+static void
+sink_draw(struct sink *k, const struct svg_view *v, struct dm_out *o,
+    const char *open)
+{
+	sink_init(k, SINK_DRAW, v, SAMPLE_TOL);
+	k->o = o;
+	k->open = open;
+}
+
 static void
 draw_polyline(struct dm_out *o, const struct svg_view *v, const double *P,
     long n, long step, const char *open)
 {
 	struct sink k;
-	double xy[2];
-	long i;
 
-	sink_init(&k, v, o, NULL, SAMPLE_TOL, open);
-	for (i = 0; i < n; i++) {
-		svg_pixel(v, P + 4 * i * step, xy);
-		sink_xy(&k, xy);
-	}
-	sink_end(&k);
+	sink_draw(&k, v, o, open);
+	trace_polyline(&k, P, n, step);
 }
 
 static int
@@ -960,7 +1085,7 @@ draw_surfaces(struct dm_out *o, const struct dm_doc *doc, const struct svg_view 
 		out_str(o, "\" stroke=\"");
 		out_str(o, colour(i));
 		out_str(o, "\">\n");
-		sink_init(&k, v, o, NULL, SAMPLE_TOL, "<path");
+		sink_draw(&k, v, o, "<path");
 		sample_isolines(&doc->obj[i].surface, 0, &k);
 		sample_isolines(&doc->obj[i].surface, 1, &k);
 		out_str(o, "</g>\n");
@@ -1012,8 +1137,7 @@ draw_curves(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v
 	for (i = 0; i < doc->nobj; i++) {
 		if (doc->obj[i].kind != DM_OBJ_CURVE)
 			continue;
-		sink_init(&k, v, o, NULL, SAMPLE_TOL,
-		    path_open(open, sizeof open, "curve", i));
+		sink_draw(&k, v, o, path_open(open, sizeof open, "curve", i));
 		sample_curve(&doc->obj[i].curve, &k);
 	}
 	out_str(o, "</g>\n");
@@ -1098,15 +1222,13 @@ draw_points(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v
 	out_str(o, "</g>\n");
 }
 
-/* Which kinds of marks were drawn, for the legend. */
-enum { SEEN_PAIR = 1, SEEN_DERIV = 2, SEEN_FORCE = 4 };
-
-static int
+static void
 draw_constraints(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v)
 {
+	const struct dm_curve *before;
 	struct mark m;
 	double a[2], b[2];
-	int i, j, seen = 0;
+	int i, j;
 	const char *col;
 
 	begin_group(o, "constraints", "fill=\"none\" stroke-width=\"1.25\"");
@@ -1116,11 +1238,12 @@ draw_constraints(struct dm_out *o, const struct dm_doc *doc, const struct svg_vi
 		if (ob->kind != DM_OBJ_CURVE || ob->nrec == 0)
 			continue;
 		col = colour(i);
+		before = before_curve(doc, i);
 		out_str(o, "<g id=\"constraints-");
 		out_long(o, i + 1);
 		out_str(o, "\">\n");
 		for (j = 0; j < ob->nrec; j++) {
-			record_mark(&ob->curve, before_curve(doc, i), &ob->rec[j], &m);
+			record_mark(&ob->curve, before, &ob->rec[j], &m);
 			svg_pixel(v, m.a, a);
 			if (m.kind == MARK_PAIR) {
 				svg_pixel(v, m.b, b);
@@ -1128,44 +1251,115 @@ draw_constraints(struct dm_out *o, const struct dm_doc *doc, const struct svg_vi
 					draw_segment(o, "move", a, b, "#808080");
 				draw_square(o, a, col);
 				draw_circle(o, b, TARGET_R, "target", col, NULL);
-				seen |= SEEN_PAIR;
 			} else {
 				pixel_dir(v, m.b, b);
 				draw_arrow(o, m.kind == MARK_DERIV ? "deriv" : "force",
 				    a, b, ARROW_LEN, m.kind == MARK_DERIV ? col : "#404040");
-				seen |= m.kind == MARK_DERIV ? SEEN_DERIV : SEEN_FORCE;
 			}
 		}
 		out_str(o, "</g>\n");
 	}
 	out_str(o, "</g>\n");
-	return seen;
 }
 
-#define LEGEND_X	8.0
-#define LEGEND_Y	8.0
+#define LEGEND_GAP	8.0	/* from the picture's edge */
 #define LEGEND_LINE	16.0
 #define LEGEND_CHAR	7.0	/* an estimate of a character's width at 12 px */
+#define LEGEND_MAX	24	/* objects named in the legend; then "and N more" */
+#define LEGEND_PAD	6.0	/* drawing this close to the box counts as under it */
 
-/* "curve 3" or "surface 3" for an object without a name. */
+/*
+ * The legend's label: the name, or "curve 3" / "surface 3" for an object
+ * without one; " (before)" after a curve that a later curve of the same
+ * name follows, the curve that before_curve finds for it.
+ */
 static const char *
 object_label(const struct dm_doc *doc, int i, char *buf, size_t size)
 {
 	const struct dm_object *ob = &doc->obj[i];
 	const char *name = ob->kind == DM_OBJ_CURVE ? ob->curve.name : ob->surface.name;
+	const char *kind = ob->kind == DM_OBJ_CURVE ? "curve" : "surface";
+	const char *suffix = "";
+	int j;
 
+	for (j = i + 1; ob->kind == DM_OBJ_CURVE && j < doc->nobj; j++) {
+		if (doc->obj[j].kind == DM_OBJ_CURVE &&
+		    same_name(doc->obj[j].curve.name, name)) {
+			suffix = " (before)";
+			break;
+		}
+	}
 	if (name)
-		return name;
-	snprintf(buf, size, "%s %d", ob->kind == DM_OBJ_CURVE ? "curve" : "surface",
-	    i + 1);
+		snprintf(buf, size, "%s%s", name, suffix);
+	else
+		snprintf(buf, size, "%s %d%s", kind, i + 1, suffix);
 	return buf;
 }
 
+struct legend {
+	int nshow;		/* objects named */
+	int rows;
+	int seen;		/* marks in the key */
+	double x, y, w, h;	/* the box */
+};
+
+/* The legend's size, or 0 rows when it has nothing to say. */
 static void
-legend_text(struct dm_out *o, double y, const char *s)
+legend_layout(const struct dm_doc *doc, int seen, struct legend *lg)
+{
+	char buf[DM_MAXNAME + 64];
+	int i, c, chars = 10;
+
+	lg->seen = seen;
+	lg->nshow = doc->nobj < LEGEND_MAX ? doc->nobj : LEGEND_MAX;
+	lg->rows = lg->nshow + (doc->nobj > lg->nshow);
+	for (i = 0; i < lg->nshow; i++)
+		if ((c = text_chars(object_label(doc, i, buf, sizeof buf))) > chars)
+			chars = c;
+	lg->rows += (seen & SEEN_PAIR ? 2 : 0) + (seen & SEEN_DERIV ? 1 : 0) +
+	    (seen & SEEN_FORCE ? 1 : 0);
+	lg->w = 40 + LEGEND_CHAR * chars;
+	lg->h = LEGEND_LINE * lg->rows + 8;
+}
+
+/*
+ * Put the legend in the corner (top left, top right, bottom left, bottom
+ * right: the first of the best) over which the fewest pieces of the
+ * drawing pass, so that it hides as little as it can.
+ */
+static void
+legend_place(struct legend *lg, const struct dm_doc *doc, const struct svg_view *v,
+    int layers)
+{
+	struct rect box[NCORNER];
+	long hits[NCORNER] = { 0, 0, 0, 0 };
+	struct sink k;
+	int i, best = 0;
+
+	for (i = 0; i < NCORNER; i++) {
+		box[i].x0 = i % 2 == 0 ? LEGEND_GAP : v->width - LEGEND_GAP - lg->w;
+		box[i].y0 = i < 2 ? LEGEND_GAP : v->height - LEGEND_GAP - lg->h;
+		box[i].x1 = box[i].x0 + lg->w + LEGEND_PAD;
+		box[i].y1 = box[i].y0 + lg->h + LEGEND_PAD;
+		box[i].x0 -= LEGEND_PAD;
+		box[i].y0 -= LEGEND_PAD;
+	}
+	sink_init(&k, SINK_COUNT, v, 1.0);
+	k.box = box;
+	k.hits = hits;
+	trace(&k, doc, layers);
+	for (i = 1; i < NCORNER; i++)
+		if (hits[i] < hits[best])
+			best = i;
+	lg->x = box[best].x0 + LEGEND_PAD;
+	lg->y = box[best].y0 + LEGEND_PAD;
+}
+
+static void
+legend_text(struct dm_out *o, const struct legend *lg, double y, const char *s)
 {
 	out_str(o, "<text");
-	put_attr(o, "x", LEGEND_X + 32);
+	put_attr(o, "x", lg->x + 32);
 	put_attr(o, "y", y + 4);
 	out_char(o, '>');
 	put_text(o, s);
@@ -1173,57 +1367,46 @@ legend_text(struct dm_out *o, double y, const char *s)
 }
 
 static void
-draw_legend(struct dm_out *o, const struct dm_doc *doc, int seen)
+draw_legend(struct dm_out *o, const struct dm_doc *doc, const struct legend *lg)
 {
 	static const char *const marks[] = { "before", "target", "derivative", "force" };
-	char buf[32];
+	static const int bits[] = { SEEN_PAIR, SEEN_PAIR, SEEN_DERIV, SEEN_FORCE };
 	static const double east[2] = { 1, 0 };
-	double y, a[2], b[2], width;
-	int i, rows = doc->nobj, chars = 0;
+	char buf[DM_MAXNAME + 64];
+	double y, a[2], b[2];
+	int i;
 
-	for (i = 0; i < doc->nobj; i++) {
-		int c = text_chars(object_label(doc, i, buf, sizeof buf));
-
-		if (c > chars)
-			chars = c;
-	}
-	rows += (seen & SEEN_PAIR ? 2 : 0) + (seen & SEEN_DERIV ? 1 : 0) +
-	    (seen & SEEN_FORCE ? 1 : 0);
-	if (rows == 0)
-		return;
-	if (chars < 10)
-		chars = 10;
-	width = 40 + LEGEND_CHAR * chars;
 	begin_group(o, "legend", "font-family=\"sans-serif\" font-size=\"12\" "
 	    "fill=\"#000000\"");
 	out_str(o, "<rect");
-	put_attr(o, "x", LEGEND_X);
-	put_attr(o, "y", LEGEND_Y);
-	put_attr(o, "width", width);
-	put_attr(o, "height", LEGEND_LINE * rows + 8);
+	put_attr(o, "x", lg->x);
+	put_attr(o, "y", lg->y);
+	put_attr(o, "width", lg->w);
+	put_attr(o, "height", lg->h);
 	out_str(o, " fill=\"#ffffff\" fill-opacity=\"0.85\" stroke=\"#c0c0c0\"/>\n");
-	y = LEGEND_Y + 4 + LEGEND_LINE / 2;
-	for (i = 0; i < doc->nobj; i++, y += LEGEND_LINE) {
-		a[0] = LEGEND_X + 6;
-		b[0] = LEGEND_X + 26;
-		a[1] = b[1] = y;
+	y = lg->y + 4 + LEGEND_LINE / 2;
+	for (i = 0; i < lg->nshow; i++, y += LEGEND_LINE) {
 		out_str(o, "<line");
-		put_attr(o, "x1", a[0]);
-		put_attr(o, "y1", a[1]);
-		put_attr(o, "x2", b[0]);
-		put_attr(o, "y2", b[1]);
+		put_attr(o, "x1", lg->x + 6);
+		put_attr(o, "y1", y);
+		put_attr(o, "x2", lg->x + 26);
+		put_attr(o, "y2", y);
 		out_str(o, " stroke=\"");
 		out_str(o, colour(i));
 		out_str(o, "\" stroke-width=\"2\"/>\n");
-		legend_text(o, y, object_label(doc, i, buf, sizeof buf));
+		legend_text(o, lg, y, object_label(doc, i, buf, sizeof buf));
 	}
-	a[0] = LEGEND_X + 16;
+	if (doc->nobj > lg->nshow) {
+		snprintf(buf, sizeof buf, "and %d more", doc->nobj - lg->nshow);
+		legend_text(o, lg, y, buf);
+		y += LEGEND_LINE;
+	}
 	for (i = 0; i < 4; i++) {
-		if (!((i < 2 && (seen & SEEN_PAIR)) || (i == 2 && (seen & SEEN_DERIV)) ||
-		    (i == 3 && (seen & SEEN_FORCE))))
+		if (!(lg->seen & bits[i]))
 			continue;
+		a[0] = lg->x + 16;
+		b[0] = lg->x + 6;
 		a[1] = b[1] = y;
-		b[0] = LEGEND_X + 6;
 		out_str(o, "<g fill=\"none\" stroke-width=\"1.25\">\n");
 		if (i == 0)
 			draw_square(o, a, "#000000");
@@ -1233,7 +1416,7 @@ draw_legend(struct dm_out *o, const struct dm_doc *doc, int seen)
 			draw_arrow(o, i == 2 ? "deriv" : "force", b, east, 20,
 			    i == 2 ? "#000000" : "#404040");
 		out_str(o, "</g>\n");
-		legend_text(o, y, marks[i]);
+		legend_text(o, lg, y, marks[i]);
 		y += LEGEND_LINE;
 	}
 	out_str(o, "</g>\n");
@@ -1243,8 +1426,11 @@ void
 svg_write(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v,
     int layers)
 {
-	int seen = 0;
+	struct legend lg;
 
+	legend_layout(doc, layers & SVG_CONSTRAINTS ? marks_seen(doc) : 0, &lg);
+	if ((layers & SVG_LEGEND) && lg.rows > 0)
+		legend_place(&lg, doc, v, layers);
 	out_str(o, "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n");
 	out_str(o, "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"");
 	out_long(o, v->width);
@@ -1268,8 +1454,8 @@ svg_write(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v,
 	if (layers & SVG_POINTS)
 		draw_points(o, doc, v);
 	if (layers & SVG_CONSTRAINTS)
-		seen = draw_constraints(o, doc, v);
-	if (layers & SVG_LEGEND)
-		draw_legend(o, doc, seen);
+		draw_constraints(o, doc, v);
+	if ((layers & SVG_LEGEND) && lg.rows > 0)
+		draw_legend(o, doc, &lg);
 	out_str(o, "</svg>\n");
 }

@@ -294,6 +294,21 @@ s.hausdorff(svg, ref, 0.3, "surface-1")
 	$CHECK text "$T/n.svg" layer-legend 'curve 2'
 }
 
+@test "dmsvg: the legend goes to a corner the drawing leaves free" {
+	printf 'curve down\ndegree 1\ncp 0 1 0\ncp 1 0 0\nend\n' > "$T/down.dm"
+	printf 'curve up\ndegree 1\ncp 0 0 0\ncp 1 1 0\nend\n' > "$T/up.dm"
+	# y = 1 - x crosses the top left and bottom right corners: top right
+	"$BIN/dmsvg" -s 400x400 "$T/down.dm" > "$T/d.svg"
+	grep -A1 'id="layer-legend"' "$T/d.svg" | grep -q '<rect x="2[0-9][0-9]\(\.[0-9]*\)\?" y="8"'
+	# y = x: the top left corner is free
+	"$BIN/dmsvg" -s 400x400 "$T/up.dm" > "$T/u.svg"
+	grep -A1 'id="layer-legend"' "$T/u.svg" | grep -q '<rect x="8" y="8"'
+	# a curve before and after: "(before)" names the first
+	cat "$T/before.dm" "$T/after.dm" | "$BIN/dmsvg" > "$T/ba.svg"
+	$CHECK text "$T/ba.svg" layer-legend "arch (before)"
+	$CHECK text "$T/ba.svg" layer-legend "arch"
+}
+
 @test "dmsvg: an empty stream is an empty picture" {
 	: > "$T/empty.dm"
 	"$BIN/dmsvg" "$T/empty.dm" > "$T/e.svg"
