@@ -245,6 +245,17 @@ put_px(struct dm_out *o, double x)
 	}
 }
 
+/* A path command and its point: "L 12.5 30". */
+static void
+put_cmd(struct dm_out *o, int cmd, const double xy[2])
+{
+	out_char(o, cmd);
+	out_char(o, ' ');
+	put_px(o, xy[0]);
+	out_char(o, ' ');
+	put_px(o, xy[1]);
+}
+
 static void
 put_attr(struct dm_out *o, const char *name, double x)
 {
@@ -447,11 +458,7 @@ sink_put(struct sink *k, int cmd, const double xy[2])
 		k->opened = 1;
 	} else
 		out_char(k->o, ++k->npts % PATH_PER_LINE == 0 ? '\n' : ' ');
-	out_char(k->o, cmd);
-	out_char(k->o, ' ');
-	put_px(k->o, xy[0]);
-	out_char(k->o, ' ');
-	put_px(k->o, xy[1]);
+	put_cmd(k->o, cmd, xy);
 	k->last[0] = q[0];
 	k->last[1] = q[1];
 }
@@ -1027,7 +1034,7 @@ static void
 draw_arrow(struct dm_out *o, const char *cls, const double a[2], const double d[2],
     double length, const char *stroke)
 {
-	double len = hypot(d[0], d[1]), e[2], tip[2], h[2];
+	double len = hypot(d[0], d[1]), e[2], tip[2], h1[2], h2[2];
 	/* the head's strokes at 25 degrees either side of the shaft */
 	const double c = 0.90630778703665, s = 0.42261826174070;
 
@@ -1039,34 +1046,25 @@ draw_arrow(struct dm_out *o, const char *cls, const double a[2], const double d[
 	e[1] = d[1] / len;
 	tip[0] = a[0] + length * e[0];
 	tip[1] = a[1] + length * e[1];
+	/* the shaft, then the head: one stroke from h1 through the tip to h2 */
+	h1[0] = tip[0] - HEAD_LEN * (c * e[0] - s * e[1]);
+	h1[1] = tip[1] - HEAD_LEN * (s * e[0] + c * e[1]);
+	h2[0] = tip[0] - HEAD_LEN * (c * e[0] + s * e[1]);
+	h2[1] = tip[1] - HEAD_LEN * (-s * e[0] + c * e[1]);
 	out_str(o, "<path class=\"");
 	out_str(o, cls);
 	out_str(o, "\" stroke=\"");
 	out_str(o, stroke);
-	out_str(o, "\" d=\"M ");
-	put_px(o, a[0]);
+	out_str(o, "\" d=\"");
+	put_cmd(o, 'M', a);
 	out_char(o, ' ');
-	put_px(o, a[1]);
-	out_str(o, " L ");
-	put_px(o, tip[0]);
+	put_cmd(o, 'L', tip);
 	out_char(o, ' ');
-	put_px(o, tip[1]);
-	h[0] = tip[0] - HEAD_LEN * (c * e[0] - s * e[1]);
-	h[1] = tip[1] - HEAD_LEN * (s * e[0] + c * e[1]);
-	out_str(o, " M ");
-	put_px(o, h[0]);
+	put_cmd(o, 'M', h1);
 	out_char(o, ' ');
-	put_px(o, h[1]);
-	out_str(o, " L ");
-	put_px(o, tip[0]);
+	put_cmd(o, 'L', tip);
 	out_char(o, ' ');
-	put_px(o, tip[1]);
-	h[0] = tip[0] - HEAD_LEN * (c * e[0] + s * e[1]);
-	h[1] = tip[1] - HEAD_LEN * (-s * e[0] + c * e[1]);
-	out_str(o, " L ");
-	put_px(o, h[0]);
-	out_char(o, ' ');
-	put_px(o, h[1]);
+	put_cmd(o, 'L', h2);
 	out_str(o, "\"/>\n");
 }
 

@@ -1,75 +1,21 @@
 #!/usr/bin/env bats
 # dmsvg: the picture is XML, and what it draws sits where the view
 # transform of dmsvg(1) puts dmeval's points.  The transform is implemented
-# again, from the man page, in tests/svgcheck.py.
+# again, from the man page, in tests/svg/check.py; the curves are in
+# tests/svg/.
 
 bats_require_minimum_version 1.5.0
+load bats-helpers
 
 setup() {
 	: "${BIN:=$BATS_TEST_DIRNAME/../bin}"
 	if [ -x /usr/bin/python3 ]; then PY=/usr/bin/python3; else PY=python3; fi
-	CHECK="$PY $BATS_TEST_DIRNAME/svgcheck.py"
+	CHECK="$PY $BATS_TEST_DIRNAME/svg/check.py"
 	T=$BATS_TEST_TMPDIR
-	# a non-planar cubic with uneven knots
-	cat > "$T/helix.dm" <<-'EOF'
-	dm 1
-	curve helix
-	degree 3
-	knots 0 0 0 0 0.2 0.5 0.6 1 1 1 1
-	cp 1 0 0
-	cp 1 1 0.5
-	cp 0 1.5 1
-	cp -1 1 1.5
-	cp -1 0 2
-	cp 0 -1 2.5
-	cp 1 -0.5 3
-	end
-	EOF
-	# the rational quadratic unit circle (The NURBS Book, Ex. 7.2)
-	cat > "$T/circle.dm" <<-'EOF'
-	curve
-	degree 2
-	knots 0 0 0 0.25 0.25 0.5 0.5 0.75 0.75 1 1 1
-	cp 1 0 0 1
-	cp 1 1 0 0.70710678118654757
-	cp 0 1 0 1
-	cp -1 1 0 0.70710678118654757
-	cp -1 0 0 1
-	cp -1 -1 0 0.70710678118654757
-	cp 0 -1 0 1
-	cp 1 -1 0 0.70710678118654757
-	cp 1 0 0 1
-	end
-	EOF
-	cat > "$T/before.dm" <<-'EOF'
-	curve arch
-	degree 3
-	knots 0 0 0 0 0.3 0.7 1 1 1 1
-	cp 0 0 0
-	cp 1 2 0
-	cp 3 3 0
-	cp 5 3 0
-	cp 7 2 0
-	cp 8 0 0
-	end
-	EOF
-	# an "after" written by hand: another curve of the same name, with
-	# the records dmsolve writes after it
-	cat > "$T/after.dm" <<-'EOF'
-	curve arch
-	degree 3
-	knots 0 0 0 0 0.3 0.7 1 1 1 1
-	cp 0 0 0
-	cp 1 2.5 0
-	cp 3 4 0
-	cp 5 3.5 0
-	cp 7 2 0
-	cp 8 0 0
-	end
-	point 0.5 4 3.6 0
-	point 0.9 7.5 0.9 0
-	deriv 1 0.2 1 1 0
-	EOF
+	F=$BATS_TEST_DIRNAME/svg
+	cp "$F/helix.dm" "$F/circle.dm" "$T/"
+	cp "$F/arch-before.dm" "$T/before.dm"
+	cp "$F/arch-after.dm" "$T/after.dm"
 }
 
 # dmeval at the given parameters, into FILE
@@ -245,8 +191,8 @@ assert min(y for x, y in pts) == 24 and max(y for x, y in pts) == 456
 	"$BIN/dmeval" -n 241,241 "$T/rev.dm" > "$T/grid.pts"
 	run $PY -c '
 import sys
-sys.path.insert(0, sys.argv[1])
-import svgcheck as s
+sys.path.insert(0, sys.argv[1] + "/svg")
+import check as s
 rows = s.read_pts(sys.argv[3])
 assert len(rows) == 241 and all(len(r) == 241 for r in rows)
 us = [0, 24, 48, 72, 104, 136, 168, 192, 216, 240]
@@ -320,8 +266,8 @@ s.hausdorff(svg, ref, 0.3, "surface-1")
 	[ "$(wc -c < "$T/z.svg")" -lt 20000 ]
 	run $PY -c '
 import sys
-sys.path.insert(0, sys.argv[1])
-import svgcheck as s
+sys.path.insert(0, sys.argv[1] + "/svg")
+import check as s
 doc = s.load(sys.argv[2])
 pts = [p for poly in s.parse_d(s.by_id(doc, "curve-1").getAttribute("d")) for p in poly]
 assert pts, "nothing drawn"
@@ -333,34 +279,24 @@ assert all(-200 <= x <= 400 and -100 <= y <= 200 for x, y in pts), pts
 
 @test "dmsvg: bad input: exit 1, one diagnostic with file:line, nothing on stdout" {
 	printf 'curve a\ndegree 1\nbogus 1 2\ncp 0 0 0\ncp 1 0 0\nend\n' > "$T/bad.dm"
-	run --separate-stderr "$BIN/dmsvg" "$T/bad.dm"
-	[ "$status" -eq 1 ]
-	[ -z "$output" ]
-	[ "$(printf '%s\n' "$stderr" | wc -l)" -eq 1 ]
-	[[ "$stderr" == "dmsvg: $T/bad.dm:3: "* ]]
+	expect_bad_input "dmsvg: $T/bad.dm:3: " bogus "$BIN/dmsvg" "$T/bad.dm"
 	# a constraint outside the domain
 	printf 'curve a\ndegree 1\ncp 0 0 0\ncp 1 0 0\nend\npoint 2 0 0 0\n' > "$T/bad2.dm"
-	run --separate-stderr "$BIN/dmsvg" "$T/bad2.dm"
-	[ "$status" -eq 1 ]
-	[ -z "$output" ]
-	[[ "$stderr" == "dmsvg: $T/bad2.dm:6: "* ]]
+	expect_bad_input "dmsvg: $T/bad2.dm:6: " "" "$BIN/dmsvg" "$T/bad2.dm"
 	# from standard input, and -o leaves no file behind
-	run --separate-stderr sh -c "\"$BIN/dmsvg\" -o \"$T/out.svg\" < \"$T/bad.dm\""
-	[ "$status" -eq 1 ]
-	[[ "$stderr" == "dmsvg: <stdin>:3: "* ]]
+	expect_bad_input "dmsvg: <stdin>:3: " bogus sh -c "\"$BIN/dmsvg\" -o \"$T/out.svg\" < \"$T/bad.dm\""
 	[ ! -e "$T/out.svg" ]
+	# a file that is not there
+	expect_bad_input "dmsvg: $T/none.dm" "" "$BIN/dmsvg" "$T/none.dm"
 }
 
 @test "dmsvg: usage errors exit 2; -h prints the usage" {
-	for args in "-s 0x10" "-s 640" "-s 640x20001" "-b 1,0,0,1" "-b 0,0,1" \
-	    "-l bogus" "-l curve,,knots" "-v 1" "-v 1,nan" "-x"; do
-		run --separate-stderr "$BIN/dmsvg" $args "$T/helix.dm"
-		echo "$args: $status"
-		[ "$status" -eq 2 ]
-		[ -z "$output" ]
+	for args in "-s 0x10" "-s 640" "-s 640x20001" "-s x" "-b 1,0,0,1" "-b 0,0,1" \
+	    "-b 0,0,1,1,2" "-l bogus" "-l curve,,knots" "-l" "-v 1" "-v 1,nan" "-x"; do
+		echo "args: $args"
+		expect_usage "$BIN/dmsvg" $args "$T/helix.dm"
 	done
-	run "$BIN/dmsvg" "$T/helix.dm" "$T/helix.dm"
-	[ "$status" -eq 2 ]
+	expect_usage "$BIN/dmsvg" "$T/helix.dm" "$T/helix.dm"
 	run "$BIN/dmsvg" -h
 	[ "$status" -eq 0 ]
 	[[ "$output" == usage:* ]]

@@ -5,7 +5,7 @@
     pngcheck.py off PNG X,Y ...      these pixels are paper (white)
     pngcheck.py ink PNG MAXFRAC      at most MAXFRAC of the pixels are ink
 
-VIEW and PTS as in tests/svgcheck.py (the view transform of dmsvg(1)).
+VIEW and PTS as in tests/svg/check.py (the view transform of dmsvg(1)).
 The decoder is the PNG specification's (ISO/IEC 15948): zlib-compressed
 IDAT, per-row filters 0-4, 8-bit grey, RGB or RGBA, no interlace; that is
 what rsvg-convert writes.  Ink: a pixel whose darkest channel, composited
@@ -16,8 +16,8 @@ import struct
 import sys
 import zlib
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-import svgcheck  # noqa: E402  (the view transform)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "svg"))
+import check as svgcheck  # noqa: E402  (the view transform)
 
 INK = 215
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bats
 # dmsvg's pictures read by a real SVG renderer: librsvg's rsvg-convert
 # (Debian librsvg2-bin).  The PNG it makes is decoded by a small helper
-# (tests/interop/pngcheck.py, Python's zlib) and sampled where dmeval and
+# (tests/interop/pngcheck.py, Python's zlib; the curves are in tests/svg/) and sampled where dmeval and
 # the view transform of dmsvg(1) say the curve is.
 
 bats_require_minimum_version 1.5.0
@@ -12,35 +12,9 @@ setup() {
 	if [ -x /usr/bin/python3 ]; then PY=/usr/bin/python3; else PY=python3; fi
 	PNG="$PY $BATS_TEST_DIRNAME/pngcheck.py"
 	T=$BATS_TEST_TMPDIR
-	cat > "$T/circle.dm" <<-'EOF'
-	curve circle
-	degree 2
-	knots 0 0 0 0.25 0.25 0.5 0.5 0.75 0.75 1 1 1
-	cp 1 0 0 1
-	cp 1 1 0 0.70710678118654757
-	cp 0 1 0 1
-	cp -1 1 0 0.70710678118654757
-	cp -1 0 0 1
-	cp -1 -1 0 0.70710678118654757
-	cp 0 -1 0 1
-	cp 1 -1 0 0.70710678118654757
-	cp 1 0 0 1
-	end
-	EOF
-	cat > "$T/helix.dm" <<-'EOF'
-	curve helix
-	degree 3
-	knots 0 0 0 0 0.2 0.5 0.6 1 1 1 1
-	cp 1 0 0
-	cp 1 1 0.5
-	cp 0 1.5 1
-	cp -1 1 1.5
-	cp -1 0 2
-	cp 0 -1 2.5
-	cp 1 -0.5 3
-	end
-	point 0.5 0 1 1.2
-	EOF
+	cp "$BATS_TEST_DIRNAME/../svg/circle.dm" "$T/"
+	# the test curve, with a constraint
+	{ cat "$BATS_TEST_DIRNAME/../svg/helix.dm"; echo 'point 0.5 0 1 1.2'; } > "$T/helix.dm"
 }
 
 @test "svg interop: rsvg-convert draws the circle where dmeval puts it, and nothing elsewhere" {

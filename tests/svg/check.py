@@ -1,17 +1,17 @@
 #!/usr/bin/env python3
-"""svgcheck.py - checks of dmsvg's pictures for tests/dmsvg.bats.
+"""check.py - checks of dmsvg's pictures for tests/dmsvg.bats.
 
 An independent implementation of the view transform that dmsvg(1)
 documents (written from the man page, not from svg.c), applied to points
 that dmeval computes, and compared with what the SVG holds.
 
-    svgcheck.py xml SVG
-    svgcheck.py fit PTS AZ EL W H        -> prints the VIEW of the fitted window
-    svgcheck.py path SVG VIEW ID PTS TOL
-    svgcheck.py paths SVG VIEW GROUP PTS TOL
-    svgcheck.py mark SVG VIEW GROUP KIND X,Y,Z TOL
-    svgcheck.py count SVG GROUP TAG N
-    svgcheck.py text SVG GROUP STRING
+    check.py xml SVG
+    check.py fit PTS AZ EL W H        -> prints the VIEW of the fitted window
+    check.py path SVG VIEW ID PTS TOL
+    check.py paths SVG VIEW GROUP PTS TOL
+    check.py mark SVG VIEW GROUP KIND X,Y,Z TOL
+    check.py count SVG GROUP TAG N
+    check.py text SVG GROUP STRING
 
 VIEW is "AZ,EL,W,H,X0,Y0,X1,Y1,M".  PTS is a file of "x y z" lines (dmeval's
 output; blank lines separate polylines).  Each command exits 1 with a
