@@ -6,6 +6,12 @@
 
 #include "band.h"
 
+/*
+ * Rounds of Hager's iteration: Higham reports convergence almost always
+ * within 2 (each costs two solves); the alternating vector covers the rest.
+ */
+#define CONDEST_ITER	2
+
 #define AT(a, p, i, k)	((a)[(size_t)(i) * (size_t)((p) + 1) + (size_t)(k)])
 
 double
@@ -66,36 +72,40 @@ band_norm1(int n, int p, const double *a)
 	return best;
 }
 
+/*
+ * U(k, i) lives at a[k (p + 1) + (i - k)] = a[i + k p]: the column of U
+ * above the diagonal is a stride-p walk, which the loops below use.
+ */
 int
 band_cholesky(int n, int p, double *a, int *bad)
 {
-	int i, j, k, k0;
+	size_t i, j, k, k0, np = (size_t)n, pp = (size_t)p;
 	double d, s, piv;
 
-	for (i = 0; i < n; i++) {
+	for (i = 0; i < np; i++) {
 		/* U(i,i)^2 = A(i,i) - sum over the rows k above that reach column i. */
-		k0 = i - p < 0 ? 0 : i - p;
-		d = AT(a, p, i, 0);
+		k0 = i < pp ? 0 : i - pp;
+		d = a[i * (pp + 1)];
 		s = d;
 		for (k = k0; k < i; k++)
-			s -= AT(a, p, k, i - k) * AT(a, p, k, i - k);
+			s -= a[i + k * pp] * a[i + k * pp];
 		/*
 		 * A pivot that keeps less than 1e-14 of the diagonal is all
 		 * rounding: the matrix is singular to working precision.
 		 */
 		if (!(s > 1e-14 * fabs(d)) || !(d > 0)) {
 			if (bad)
-				*bad = i;
+				*bad = (int)i;
 			return -1;
 		}
 		piv = sqrt(s);
-		AT(a, p, i, 0) = piv;
-		for (j = i + 1; j <= i + p && j < n; j++) {
-			k0 = j - p < 0 ? 0 : j - p;
-			s = AT(a, p, i, j - i);
+		a[i * (pp + 1)] = piv;
+		for (j = i + 1; j <= i + pp && j < np; j++) {
+			k0 = j < pp ? 0 : j - pp;
+			s = a[i * (pp + 1) + (j - i)];
 			for (k = k0; k < i; k++)
-				s -= AT(a, p, k, i - k) * AT(a, p, k, j - k);
-			AT(a, p, i, j - i) = s / piv;
+				s -= a[i + k * pp] * a[j + k * pp];
+			a[i * (pp + 1) + (j - i)] = s / piv;
 		}
 	}
 	return 0;
@@ -104,23 +114,25 @@ band_cholesky(int n, int p, double *a, int *bad)
 static void
 solve_one(int n, int p, const double *u, double *x)
 {
-	int i, k, k0;
+	size_t i, k, k0, np = (size_t)n, pp = (size_t)p;
+	const double *row;
 	double s;
 
-	/* U^T y = b, forward. */
-	for (i = 0; i < n; i++) {
-		k0 = i - p < 0 ? 0 : i - p;
+	/* U^T y = b, forward: column i of U above the diagonal. */
+	for (i = 0; i < np; i++) {
+		k0 = i < pp ? 0 : i - pp;
 		s = x[i];
 		for (k = k0; k < i; k++)
-			s -= AT(u, p, k, i - k) * x[k];
-		x[i] = s / AT(u, p, i, 0);
+			s -= u[i + k * pp] * x[k];
+		x[i] = s / u[i * (pp + 1)];
 	}
-	/* U x = y, backward. */
-	for (i = n - 1; i >= 0; i--) {
+	/* U x = y, backward: row i of U. */
+	for (i = np; i-- > 0;) {
+		row = u + i * (pp + 1);
 		s = x[i];
-		for (k = 1; k <= p && i + k < n; k++)
-			s -= AT(u, p, i, k) * x[i + k];
-		x[i] = s / AT(u, p, i, 0);
+		for (k = 1; k <= pp && i + k < np; k++)
+			s -= row[k] * x[i + k];
+		x[i] = s / row[0];
 	}
 }
 
@@ -131,25 +143,6 @@ band_solve(int n, int p, const double *u, double *b, int nrhs)
 
 	for (r = 0; r < nrhs; r++)
 		solve_one(n, p, u, b + (size_t)r * (size_t)n);
-}
-
-void
-band_solve_refined(int n, int p, const double *a, const double *u,
-    double *b, double *work)
-{
-	double *r = work, *ax = work + n;
-	int i;
-
-	for (i = 0; i < n; i++)
-		r[i] = b[i];
-	solve_one(n, p, u, b);
-	/* r = b - A x, then x += A^-1 r: one step of iterative refinement. */
-	band_mul(n, p, a, b, ax);
-	for (i = 0; i < n; i++)
-		r[i] -= ax[i];
-	solve_one(n, p, u, r);
-	for (i = 0; i < n; i++)
-		b[i] += r[i];
 }
 
 double
@@ -164,7 +157,7 @@ band_condest(int n, int p, const double *a, const double *u, double *work)
 	/* Higham alg. 15.4 for |A^-1|_1; A^-T = A^-1 as A is symmetric. */
 	for (i = 0; i < n; i++)
 		y[i] = 1.0 / n;
-	for (iter = 0; iter < 5; iter++) {
+	for (iter = 0; iter < CONDEST_ITER; iter++) {
 		solve_one(n, p, u, y);
 		est = 0;
 		for (i = 0; i < n; i++)

@@ -40,13 +40,6 @@ int band_cholesky(int n, int p, double *a, int *bad);
 void band_solve(int n, int p, const double *u, double *b, int nrhs);
 
 /*
- * Solve A x = b with the factor u of a and one step of iterative
- * refinement (residual with the original a).  work: 2 n doubles.
- */
-void band_solve_refined(int n, int p, const double *a, const double *u,
-    double *b, double *work);
-
-/*
  * An estimate of the 1-norm condition number |A|_1 |A^-1|_1 from the
  * factor: Hager's method as refined by Higham (Higham, Accuracy and
  * Stability of Numerical Algorithms, 2nd ed., alg. 15.4, with the extra

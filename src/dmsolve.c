@@ -24,13 +24,15 @@ usage(const char *fmt, const char *arg)
 	cli_usage(usage_text, fmt, arg);
 }
 
-static double
-now(void)
+/* Wall-clock and processor seconds, for DM_TIMING. */
+static void
+now(double t[2])
 {
 	struct timespec ts;
 
 	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + ts.tv_nsec * 1e-9;
+	t[0] = ts.tv_sec + ts.tv_nsec * 1e-9;
+	t[1] = (double)clock() / CLOCKS_PER_SEC;
 }
 
 /* A constraint as the record that states it at its parameter (dm(5)). */
@@ -92,7 +94,7 @@ main(int argc, char *argv[])
 	const char *outpath = NULL, *in;
 	const char **cfile;
 	long *wk;
-	double *wv, t0, t1, t2, t3;
+	double *wv, t0[2], t1[2], t2[2], t3[2];
 	int ch, nc = 0, i, k, j, v = 0, gflag = 0, timing;
 	size_t nl;
 
@@ -138,7 +140,7 @@ main(int argc, char *argv[])
 			so.rest = 1;
 			break;
 		case 'v':
-			v = 1;
+			v = so.energies = 1;
 			break;
 		case 'x':
 			so.exact = 1;
@@ -175,7 +177,7 @@ main(int argc, char *argv[])
 	in = argc == 1 ? argv[0] : "-";
 	timing = getenv("DM_TIMING") != NULL && strcmp(getenv("DM_TIMING"), "1") == 0;
 
-	t0 = now();
+	now(t0);
 	cdoc = calloc((size_t)nc + 1, sizeof *cdoc);
 	if (cdoc == NULL) {
 		fprintf(stderr, "dmsolve: out of memory\n");
@@ -196,7 +198,7 @@ main(int argc, char *argv[])
 	}
 	if (dm_read_path(in, &doc, &e) < 0)
 		cli_fail(&e);
-	t1 = now();
+	now(t1);
 
 	/*
 	 * Each curve gets its own records, then the loose records of the
@@ -238,7 +240,7 @@ main(int argc, char *argv[])
 			verbose(&o->curve, &rep[i], so.exact);
 		free(list);
 	}
-	t2 = now();
+	now(t2);
 
 	if (out_open(&out, outpath, &e) < 0)
 		cli_fail(&e);
@@ -260,13 +262,14 @@ main(int argc, char *argv[])
 	}
 	if (out_close(&out, 1, &e) < 0)
 		cli_fail(&e);
-	t3 = now();
+	now(t3);
 	if (timing) {
 		struct rusage ru;
 
 		getrusage(RUSAGE_SELF, &ru);
-		fprintf(stderr, "dmsolve: timing: read %.3f s, solve %.3f s, write %.3f s, peak memory %ld KiB\n",
-		    t1 - t0, t2 - t1, t3 - t2, (long)ru.ru_maxrss);
+		fprintf(stderr, "dmsolve: timing: read %.3f s (cpu %.3f), solve %.3f s (cpu %.3f), write %.3f s (cpu %.3f), peak memory %ld KiB\n",
+		    t1[0] - t0[0], t1[1] - t0[1], t2[0] - t1[0], t2[1] - t1[1],
+		    t3[0] - t2[0], t3[1] - t2[1], (long)ru.ru_maxrss);
 	}
 	for (i = 0; i < doc.nobj; i++)
 		solve_report_free(&rep[i]);

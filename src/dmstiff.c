@@ -117,8 +117,12 @@ main(int argc, char *argv[])
 			continue;
 		}
 		if (energy) {
-			/* 1/2 sum over x, y, z of P^T K P (homogeneous when rational). */
-			double *x = malloc((size_t)c->n * sizeof *x), en = 0;
+			/*
+			 * 1/2 sum over x, y, z of P^T K P (homogeneous, and w too,
+			 * when rational), by quadrature of the curve's derivatives:
+			 * the same number without x^T K x's cancellation.
+			 */
+			double *x = malloc(4 * (size_t)c->n * sizeof *x);
 			int cc;
 
 			if (x == NULL) {
@@ -126,14 +130,13 @@ main(int argc, char *argv[])
 				dm_errf(&e, c->file, c->line, "out of memory");
 				cli_fail(&e);
 			}
-			for (cc = 0; cc < 3 + c->rational; cc++) {
-				for (j = 0; j < c->n; j++)
-					x[j] = cc == 3 ? c->P[4 * j + 3] :
+			for (j = 0; j < c->n; j++)
+				for (cc = 0; cc < 4; cc++)
+					x[(size_t)cc * c->n + j] = cc == 3 ? c->P[4 * j + 3] :
 					    c->P[4 * j + cc] * c->P[4 * j + 3];
-				en += stiffness_energy(c->n, c->p, ks[i].K, x, 1);
-			}
+			out_num(&out, stiffness_energy_quad(c->n, c->p, c->U, alpha, beta,
+			    x, 1, 3 + c->rational, (size_t)c->n));
 			free(x);
-			out_num(&out, en);
 			out_char(&out, '\n');
 		} else if (dense) {
 			if (i > 0)

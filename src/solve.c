@@ -29,8 +29,7 @@ struct row {
 
 struct sys {
 	int n, p, m, exact;
-	const double *S0;	/* K, plus gamma M in rest mode */
-	double *H;		/* the system matrix, upper band */
+	double *H;		/* K (+ gamma M) + 2 sum c B^T B, upper band */
 	double *U;		/* its Cholesky factor */
 	double *work;		/* 3 n */
 	double *g;		/* n */
@@ -60,23 +59,24 @@ row_axpy(const struct row *r, int p, double s, double *y)
 		y[r->first + j] += s * r->v[j];
 }
 
-/* H = S0 + 2 sum c_k B_k^T B_k, c_k = rho_k (use_a 0) or a_k (use_a 1). */
+/*
+ * H += 2 sum c_k B_k^T B_k, with c_k = rho_k (use_a 0), or a_k - rho_k
+ * (use_a 1: from the augmented matrix to the penalty one), then U = H.
+ */
 static void
-build(struct sys *s, int use_a)
+add_rows(struct sys *s, int use_a)
 {
 	int n = s->n, p = s->p, k, i, j;
-	size_t len = (size_t)n * (size_t)(p + 1);
 
-	memcpy(s->H, s->S0, len * sizeof *s->H);
 	for (k = 0; k < s->m; k++) {
 		const struct row *r = &s->row[k];
-		double c = 2 * (use_a ? r->a : r->rho);
+		double c = 2 * (use_a ? r->a - r->rho : r->rho);
 
 		for (i = 0; i <= p; i++)
 			for (j = i; j <= p; j++)
 				band_add(n, p, s->H, r->first + i, r->first + j, c * r->v[i] * r->v[j]);
 	}
-	memcpy(s->U, s->H, len * sizeof *s->U);
+	memcpy(s->U, s->H, (size_t)n * (size_t)(p + 1) * sizeof *s->U);
 }
 
 /* Dense Cholesky S = R^T R of the m x m Schur complement, in place (upper). */
@@ -192,16 +192,17 @@ sys_solve(struct sys *s, const double *f, const double *t, double *x)
 	int n = s->n, p = s->p, m = s->m, k, i, it;
 	double *g = s->g, *y = s->y, *lam = s->lam, *dl = s->dlam;
 
-	for (i = 0; i < n; i++)
-		g[i] = f ? f[i] : 0;
 	if (!s->exact) {
 		/* Paper eq. 22: (K + 2 sum a B^T B) P = f + 2 sum a B^T X. */
+		for (i = 0; i < n; i++)
+			x[i] = f ? f[i] : 0;
 		for (k = 0; k < m; k++)
-			row_axpy(&s->row[k], p, 2 * s->row[k].a * t[k], g);
-		memcpy(x, g, (size_t)n * sizeof *x);
-		band_solve_refined(n, p, s->H, s->U, x, s->work);
+			row_axpy(&s->row[k], p, 2 * s->row[k].a * t[k], x);
+		band_solve(n, p, s->U, x, 1);
 		return;
 	}
+	for (i = 0; i < n; i++)
+		g[i] = f ? f[i] : 0;
 	/*
 	 * KKT: K x + B^T l = f, B x = t, written with H = K + 2 sum r B^T B and
 	 * g = f + 2 sum r B^T t (the same equations, as B x = t):
@@ -248,7 +249,8 @@ sys_solve(struct sys *s, const double *f, const double *t, double *x)
 
 /*
  * Rest mode solves for the displacement D = x - x0: the targets become
- * t - B x0.  base is x0 (NULL in absolute mode); x gets x0 + D, d gets D.
+ * t - B x0.  base is x0 (NULL in absolute mode); x gets x0 + D, d gets D
+ * (rest mode only).
  */
 static void
 coord(struct sys *s, const double *f, const double *t, const double *base,
@@ -256,11 +258,22 @@ coord(struct sys *s, const double *f, const double *t, const double *base,
 {
 	int k, i;
 
+	if (base == NULL) {
+		sys_solve(s, f, t, x);
+		return;
+	}
 	for (k = 0; k < s->m; k++)
-		tt[k] = base ? t[k] - row_dot(&s->row[k], s->p, base) : t[k];
+		tt[k] = t[k] - row_dot(&s->row[k], s->p, base);
 	sys_solve(s, f, tt, d);
 	for (i = 0; i < s->n; i++)
-		x[i] = base ? base[i] + d[i] : d[i];
+		x[i] = base[i] + d[i];
+}
+
+/* Column c of an optional array of columns of n numbers. */
+static double *
+column(double *a, int n, int c)
+{
+	return a ? a + (size_t)c * (size_t)n : NULL;
 }
 
 static double
@@ -289,15 +302,25 @@ col_deriv(int n, int p, const double *U, const double *col, double t, int order)
 	return s;
 }
 
-/* Cartesian control points from homogeneous columns (w = 1 when not rational). */
+/*
+ * Cartesian control points from homogeneous columns (w = 1 when not
+ * rational).  With D (rest mode), a point whose displacement is exactly
+ * zero is left as it is: the input's own doubles, not x w / w.
+ */
 static void
-to_cartesian(int n, const double *Ph, int rational, double *P)
+to_cartesian(int n, const double *Ph, int rational, const double *D, double *P)
 {
-	int i, c;
+	int i, c, nh = 3 + rational;
 
 	for (i = 0; i < n; i++) {
 		double w = rational ? Ph[3 * (size_t)n + i] : 1;
 
+		if (D != NULL) {
+			for (c = 0; c < nh && D[(size_t)c * n + i] == 0; c++)
+				;
+			if (c == nh)
+				continue;
+		}
 		for (c = 0; c < 3; c++)
 			P[4 * (size_t)i + c] = Ph[(size_t)c * n + i] / w;
 		P[4 * (size_t)i + 3] = w;
@@ -423,16 +446,16 @@ cond_error(const struct dm_curve *c, double cond, struct dm_err *e)
 	    (int)floor(log10(cond) + 0.5));
 }
 
-/* 1/2 sum P^hT K P^h over x, y, z and, for a rational curve, w. */
+/*
+ * 1/2 int alpha |C^h'|^2 + beta |C^h''|^2 over x, y, z and, for a rational
+ * curve, w: columns col + c * cstride, entries stride apart.
+ */
 static double
-energy4(int n, int p, const double *K, const double *Ph, int rational)
+energy4(const struct dm_curve *c, double alpha, double beta, const double *col,
+    size_t cstride, int stride)
 {
-	double s = 0;
-	int c;
-
-	for (c = 0; c < 3 + rational; c++)
-		s += stiffness_energy(n, p, K, Ph + (size_t)c * n, 1);
-	return s;
+	return stiffness_energy_quad(c->n, c->p, c->U, alpha, beta, col, stride,
+	    3 + c->rational, cstride);
 }
 
 int
@@ -443,12 +466,12 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	int n = c->n, p = c->p, m, i, k, j, cc, iter, rational = c->rational;
 	size_t len = (size_t)n * (size_t)(p + 1);
 	double alpha = o->alpha, beta = o->beta, md, scale;
-	double *K = NULL, *S0 = NULL, *Ph0 = NULL, *Ph = NULL, *D = NULL, *f = NULL;
+	double *Ph0 = NULL, *Ph = NULL, *D = NULL, *f = NULL;
 	double *tgt = NULL, *tt = NULL, *est = NULL, *P = NULL, *wd = NULL;
 	double ders[3 * (DM_MAXDEG + 1)];
 	struct sys s;
 	struct dm_curve tmp;
-	int rc = -1, nf;
+	int rc = -1, nf, nh, keep0;
 
 	memset(r, 0, sizeof *r);
 	memset(&s, 0, sizeof s);
@@ -476,34 +499,43 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	m = r->ncon;
 	nf = r->nforce;
 
-	K = calloc(len, sizeof *K);
-	S0 = calloc(len, sizeof *S0);
-	Ph0 = malloc(4 * (size_t)n * sizeof *Ph0);
-	Ph = malloc(4 * (size_t)n * sizeof *Ph);
-	D = calloc(4 * (size_t)n, sizeof *D);
-	f = calloc(3 * (size_t)n, sizeof *f);
-	P = malloc(4 * (size_t)n * sizeof *P);
+	/*
+	 * Memory: the band H and its factor U, the homogeneous solution Ph,
+	 * and only what the case needs besides (the input's homogeneous
+	 * columns Ph0 when rational or in rest mode, D in rest mode, f with
+	 * forces): about 17 n doubles for a cubic.
+	 */
+	nh = 3 + rational;
+	keep0 = rational || o->rest;
+	Ph = malloc((size_t)nh * n * sizeof *Ph);
+	if (keep0)
+		Ph0 = malloc((size_t)nh * n * sizeof *Ph0);
+	if (o->rest)
+		D = calloc((size_t)nh * n, sizeof *D);
+	if (nf)
+		f = calloc(3 * (size_t)n, sizeof *f);
 	tgt = malloc(((size_t)m + 1) * sizeof *tgt);
 	tt = malloc(((size_t)m + 1) * sizeof *tt);
 	est = calloc(3 * ((size_t)m + 1) * (DM_MAXDEG + 1), sizeof *est);
 	wd = calloc(((size_t)m + 1) * (DM_MAXDEG + 1), sizeof *wd);
-	if (!K || !S0 || !Ph0 || !Ph || !D || !f || !P || !tgt || !tt || !est || !wd) {
+	if (!Ph || (keep0 && !Ph0) || (o->rest && !D) || (nf && !f) || !tgt || !tt || !est || !wd) {
 		dm_errf(e, c->file, c->line, "out of memory");
 		goto out;
 	}
-	/* Homogeneous columns: x w, y w, z w, w (w = 1 when not rational). */
-	for (i = 0; i < n; i++) {
-		double w = c->P[4 * (size_t)i + 3];
+	if (keep0) {
+		/* Homogeneous columns: x w, y w, z w, w. */
+		for (i = 0; i < n; i++) {
+			double w = c->P[4 * (size_t)i + 3];
 
-		for (cc = 0; cc < 3; cc++)
-			Ph0[(size_t)cc * n + i] = c->P[4 * (size_t)i + cc] * w;
-		Ph0[3 * (size_t)n + i] = w;
-	}
-	if (st != NULL)
-		memcpy(K, st->K, len * sizeof *K);
-	else
-		stiffness_add(n, p, c->U, alpha, beta, 0, K);
-	r->energy_before = energy4(n, p, K, Ph0, rational);
+			for (cc = 0; cc < 3; cc++)
+				Ph0[(size_t)cc * n + i] = c->P[4 * (size_t)i + cc] * w;
+			if (rational)
+				Ph0[3 * (size_t)n + i] = w;
+		}
+		if (o->energies)
+			r->energy_before = energy4(c, alpha, beta, Ph0, (size_t)n, 1);
+	} else if (o->energies)
+		r->energy_before = energy4(c, alpha, beta, c->P, 1, 4);
 
 	if (m == 0) {
 		if (!o->rest) {
@@ -531,14 +563,13 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 		goto out;
 	}
 
-	/* The rows B_k and the system matrix S0 = K (+ gamma M). */
+	/* The rows B_k and the system matrix, first K (+ gamma M). */
 	s.n = n;
 	s.p = p;
 	s.m = m;
 	s.exact = o->exact;
-	s.S0 = S0;
 	s.row = calloc((size_t)m + 1, sizeof *s.row);
-	s.H = malloc(len * sizeof *s.H);
+	s.H = calloc(len, sizeof *s.H);
 	s.U = malloc(len * sizeof *s.U);
 	s.work = malloc(3 * (size_t)n * sizeof *s.work);
 	s.g = malloc((size_t)n * sizeof *s.g);
@@ -552,12 +583,15 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 		dm_errf(e, c->file, c->line, "out of memory");
 		goto out;
 	}
-	memcpy(S0, K, len * sizeof *S0);
+	if (st != NULL)
+		memcpy(s.H, st->K, len * sizeof *s.H);
+	else
+		stiffness_add(n, p, c->U, alpha, beta, 0, s.H);
 	if (o->rest && o->gamma > 0)
-		stiffness_add(n, p, c->U, 0, 0, o->gamma, S0);
+		stiffness_add(n, p, c->U, 0, 0, o->gamma, s.H);
 	md = 0;
 	for (i = 0; i < n; i++)
-		md += S0[(size_t)i * (p + 1)];
+		md += s.H[(size_t)i * (p + 1)];
 	md /= n;
 	for (k = 0; k < m; k++) {
 		struct row *w = &s.row[k];
@@ -581,7 +615,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	 * control points, carries the problem's own conditioning (the penalty
 	 * method's large a only adds benign ill-conditioning on top).
 	 */
-	build(&s, 0);
+	add_rows(&s, 0);
 	if (band_cholesky(n, p, s.U, &i) < 0) {
 		dm_errf(e, c->file, c->line,
 		    "singular system: the constraints do not determine the curve near control point %d (add constraints there)", i);
@@ -596,7 +630,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 		if (schur_build(&s, r->con, e) < 0)
 			goto out;
 	} else {
-		build(&s, 1);
+		add_rows(&s, 1);
 		if (band_cholesky(n, p, s.U, &i) < 0) {
 			dm_errf(e, c->file, c->line,
 			    "system cannot be solved accurately: the penalty %g swamps the stiffness near control point %d; use a smaller penalty (-k) or exact mode (-x)",
@@ -639,7 +673,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 			tgt[k] = r->con[k].order == 0 ? r->con[k].w - wbar :
 			    col_deriv(n, p, c->U, Ph0 + 3 * (size_t)n, r->con[k].t, r->con[k].order);
 		coord(&s, NULL, tgt, o->rest ? Ph0 + 3 * (size_t)n : NULL, tt,
-		    D + 3 * (size_t)n, Ph + 3 * (size_t)n);
+		    column(D, n, 3), Ph + 3 * (size_t)n);
 		for (i = 0; i < n; i++)
 			Ph[3 * (size_t)n + i] += wbar;
 		for (i = 0; i < n; i++)
@@ -662,9 +696,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 			for (j = 0; j <= r->con[k].order; j++)
 				wd[(size_t)k * (DM_MAXDEG + 1) + j] =
 				    col_deriv(n, p, c->U, Ph + 3 * (size_t)n, r->con[k].t, j);
-	} else
-		for (i = 0; i < n; i++)
-			Ph[3 * (size_t)n + i] = 1;
+	}
 
 	/*
 	 * x, y, z.  A point constraint is B P^h = X W (eq. 34).  A derivative
@@ -718,14 +750,18 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 					tgt[k] += binom(q->order, j) * w[q->order - j] * cj;
 				}
 			}
-			coord(&s, nf ? f + (size_t)cc * n : NULL, tgt,
-			    o->rest ? Ph0 + (size_t)cc * n : NULL, tt, D + (size_t)cc * n, Ph + (size_t)cc * n);
+			coord(&s, column(f, n, cc), tgt, column(o->rest ? Ph0 : NULL, n, cc), tt,
+			    column(D, n, cc), Ph + (size_t)cc * n);
 		}
 		r->iterations = iter + 1;
 		if (!unknown)
 			break;
 		/* The lower derivatives of the new curve: the next estimates. */
-		to_cartesian(n, Ph, rational, P);
+		if (P == NULL && (P = malloc(4 * (size_t)n * sizeof *P)) == NULL) {
+			dm_errf(e, c->file, c->line, "out of memory");
+			goto out;
+		}
+		to_cartesian(n, Ph, rational, NULL, P);
 		tmp = *c;
 		tmp.P = P;
 		for (k = 0; k < m; k++) {
@@ -752,14 +788,8 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 		}
 	}
 
-	to_cartesian(n, Ph, rational, P);
-	/* Rest mode: a control point that did not move is the input's exactly. */
-	if (o->rest)
-		for (i = 0; i < n; i++)
-			if (D[i] == 0 && D[(size_t)n + i] == 0 && D[2 * (size_t)n + i] == 0 &&
-			    D[3 * (size_t)n + i] == 0)
-				memcpy(P + 4 * (size_t)i, c->P + 4 * (size_t)i, 4 * sizeof *P);
-	memcpy(c->P, P, 4 * (size_t)n * sizeof *P);
+	/* Nothing can fail from here on: the result goes into c. */
+	to_cartesian(n, Ph, rational, D, c->P);
 	for (k = 0; k < m; k++) {
 		struct solve_con *q = &r->con[k];
 		double d2 = 0;
@@ -771,11 +801,10 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 		if (!rational)
 			q->w = 1;
 	}
-	r->energy_after = energy4(n, p, K, Ph, rational);
+	if (o->energies)
+		r->energy_after = energy4(c, alpha, beta, Ph, (size_t)n, 1);
 	rc = 0;
 out:
-	free(K);
-	free(S0);
 	free(Ph0);
 	free(Ph);
 	free(D);

@@ -55,6 +55,7 @@ struct solve_opts {
 	const long *wk;		/* -W K=W: constraint numbers, 1-based */
 	const double *wv;	/* and their weights */
 	int nw;
+	int energies;		/* fill energy_before/after (an O(n p^3) pass each) */
 };
 
 /* A constraint as applied, for the output and for -v. */
@@ -72,8 +73,8 @@ struct solve_report {
 	int ncon;
 	const struct dm_record **force;
 	int nforce;
-	double energy_before;	/* 1/2 sum over x, y, z, w of P^hT K P^h */
-	double energy_after;
+	double energy_before;	/* with opts.energies: 1/2 int alpha |C^h'|^2 + beta |C^h''|^2 */
+	double energy_after;	/* over x, y, z and (rational) w */
 	double cond;		/* condition estimate of the system */
 	double penalty_max;	/* largest penalty number used (penalty mode) */
 	int iterations;		/* of the rational derivative iteration */

@@ -53,7 +53,9 @@ stiffness_add(int n, int p, const double *U, double alpha, double beta,
 {
 	double gx[DM_MAXDEG + 1], gw[DM_MAXDEG + 1];
 	double ders[3 * (DM_MAXDEG + 1)];
-	double a, b, h, u, wt, v;
+	double E[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)];
+	double a, b, h, u, wt, ai, bi, gi, *Krow;
+	const double *N0 = ders, *N1 = ders + (p + 1), *N2 = ders + 2 * (p + 1);
 	int g, s, q, i, j, nd;
 
 	g = gamma != 0 ? p + 1 : p;
@@ -65,20 +67,33 @@ stiffness_add(int n, int p, const double *U, double alpha, double beta,
 		if (!(b > a))
 			continue;	/* an empty span carries no element */
 		h = (b - a) / 2;
+		/* Element matrix of the p + 1 functions N[s-p..s], upper half. */
+		for (i = 0; i <= p; i++)
+			for (j = i; j <= p; j++)
+				E[i * (p + 1) + j] = 0;
 		for (q = 0; q < g; q++) {
 			u = a + h * (gx[q] + 1);
 			wt = h * gw[q];
 			basis_ders(s, u, p, nd, U, ders);
-			/* Element matrix of the p + 1 functions N[s-p..s]. */
-			for (i = 0; i <= p; i++)
+			for (i = 0; i <= p; i++) {
+				gi = wt * gamma * N0[i];
+				ai = p >= 1 ? wt * alpha * N1[i] : 0;
+				bi = p >= 2 ? wt * beta * N2[i] : 0;
 				for (j = i; j <= p; j++) {
-					v = gamma * ders[i] * ders[j];
+					double v = gi * N0[j];
+
 					if (p >= 1)
-						v += alpha * ders[(p + 1) + i] * ders[(p + 1) + j];
+						v += ai * N1[j];
 					if (p >= 2)
-						v += beta * ders[2 * (p + 1) + i] * ders[2 * (p + 1) + j];
-					K[(size_t)(s - p + i) * (size_t)(p + 1) + (size_t)(j - i)] += wt * v;
+						v += bi * N2[j];
+					E[i * (p + 1) + j] += v;
 				}
+			}
+		}
+		for (i = 0; i <= p; i++) {
+			Krow = K + (size_t)(s - p + i) * (size_t)(p + 1);
+			for (j = i; j <= p; j++)
+				Krow[j - i] += E[i * (p + 1) + j];
 		}
 	}
 }
@@ -95,6 +110,43 @@ stiffness_energy(int n, int p, const double *K, const double *x, int stride)
 		for (k = 1; k <= p && i + k < n; k++)
 			r += 2 * K[(size_t)i * (size_t)(p + 1) + k] * x[(size_t)(i + k) * stride];
 		e += r * x[(size_t)i * stride];
+	}
+	return e / 2;
+}
+
+double
+stiffness_energy_quad(int n, int p, const double *U, double alpha,
+    double beta, const double *x, int stride, int ncol, size_t cstride)
+{
+	double gx[DM_MAXDEG + 1], gw[DM_MAXDEG + 1];
+	double ders[3 * (DM_MAXDEG + 1)];
+	double a, b, h, u, d1, d2, e = 0;
+	int s, q, j, c, nd = p < 2 ? p : 2;
+
+	gauss_legendre(p, gx, gw);
+	for (s = p; s < n; s++) {
+		a = U[s];
+		b = U[s + 1];
+		if (!(b > a))
+			continue;
+		h = (b - a) / 2;
+		for (q = 0; q < p; q++) {
+			u = a + h * (gx[q] + 1);
+			basis_ders(s, u, p, nd, U, ders);
+			for (c = 0; c < ncol; c++) {
+				const double *xc = x + c * cstride;
+
+				d1 = d2 = 0;
+				for (j = 0; j <= p; j++) {
+					double xj = xc[(size_t)(s - p + j) * stride];
+
+					d1 += ders[(p + 1) + j] * xj;
+					if (p >= 2)
+						d2 += ders[2 * (p + 1) + j] * xj;
+				}
+				e += h * gw[q] * (alpha * d1 * d1 + beta * d2 * d2);
+			}
+		}
 	}
 	return e / 2;
 }

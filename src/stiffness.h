@@ -13,6 +13,8 @@
 #ifndef DM_STIFFNESS_H
 #define DM_STIFFNESS_H
 
+#include <stddef.h>
+
 /* The default stiffnesses of dmstiff and dmsolve (-a, -b). */
 #define DM_ALPHA	1.0
 #define DM_BETA		1.0
@@ -37,5 +39,14 @@ void stiffness_add(int n, int p, const double *U, double alpha, double beta,
 
 /* 1/2 x^T K x, for x of n numbers taken every stride doubles. */
 double stiffness_energy(int n, int p, const double *K, const double *x, int stride);
+
+/*
+ * The same energy, 1/2 int alpha (sum N_i' x_i)^2 + beta (sum N_i'' x_i)^2,
+ * summed over ncol columns x + c * cstride (entries stride apart), by
+ * quadrature of the curve's own derivatives: no K, and none of the
+ * cancellation of x^T K x when K's entries (beta / h^3) dwarf the energy.
+ */
+double stiffness_energy_quad(int n, int p, const double *U, double alpha,
+    double beta, const double *x, int stride, int ncol, size_t cstride);
 
 #endif

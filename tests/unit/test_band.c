@@ -137,17 +137,6 @@ main(void)
 		}
 		check(err < 1e-13, "band_mul is the dense product");
 
-		/* Refined solve. */
-		for (i = 0; i < n; i++)
-			x[i] = y[i];
-		band_solve_refined(n, p, a, u, x, work);
-		band_mul(n, p, a, x, b);
-		err = 0;
-		for (i = 0; i < n; i++)
-			if (fabs(b[i] - y[i]) > err)
-				err = fabs(b[i] - y[i]);
-		check(err < 1e-13, "refined solve has a tiny residual");
-
 		/* The condition estimate is a lower bound within a factor 3. */
 		est = band_condest(n, p, a, u, work);
 		truth = cond1(n, p, a);
