@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "basis.h"
 #include "curve.h"
 #include "dmlimits.h"
 #include "surface.h"
@@ -613,6 +614,60 @@ sample_piece(const struct src *f, struct sink *k, double ta, const double a[2],
 	}
 }
 
+/*
+ * Whether span i of f needs no sampling inside: when every control point
+ * acting on it lies within tol of the chord ab, or all lie beyond one edge
+ * of the clipping rectangle.  The span lies in the convex hull of those
+ * points (positive weights: NURBS Book P4.4 and its tensor-product form),
+ * and the distance to a segment is convex, largest at a vertex of the
+ * hull, so both tests are exact.
+ */
+static int
+span_simple(const struct src *f, const struct sink *k, int i, const double a[2],
+    const double b[2])
+{
+	const struct dm_surface *s = f->s;
+	const double *P;
+	double xy[2];
+	int r0, r1, c0, c1, r, c, nv, flat = 1, side[4] = { 1, 1, 1, 1 };
+
+	if (f->c) {
+		P = f->c->P;
+		nv = 1;
+		r0 = i - f->c->p;
+		r1 = i;
+		c0 = c1 = 0;
+	} else {
+		P = s->P;
+		nv = s->nv;
+		if (f->vary_v) {
+			r1 = find_span(s->nu, s->p, f->fixed, s->U);
+			r0 = r1 - s->p;
+			c0 = i - s->q;
+			c1 = i;
+		} else {
+			r0 = i - s->p;
+			r1 = i;
+			c1 = find_span(s->nv, s->q, f->fixed, s->V);
+			c0 = c1 - s->q;
+		}
+	}
+	for (r = r0; r <= r1; r++) {
+		for (c = c0; c <= c1; c++) {
+			sink_map(k, P + 4 * ((long)r * nv + c), xy);
+			if (flat && seg_dist(xy, a, b) > k->tol)
+				flat = 0;
+			side[0] &= xy[0] < k->clip.x0;
+			side[1] &= xy[0] > k->clip.x1;
+			side[2] &= xy[1] < k->clip.y0;
+			side[3] &= xy[1] > k->clip.y1;
+		}
+	}
+	if (k->mode == SINK_FIT)
+		return flat;
+	return flat || side[0] || side[1] || side[2] || side[3];
+}
+
 /* Sample f over the knot spans of U (n functions, degree p), one polyline. */
 static void
 sample_spans(const struct src *f, struct sink *k, const double *U, int n, int p)
@@ -628,7 +683,10 @@ sample_spans(const struct src *f, struct sink *k, const double *U, int n, int p)
 			continue;
 		src_point(f, U[i + 1], pt);
 		sink_map(k, pt, b);
-		sample_piece(f, k, U[i], a, U[i + 1], b, 0);
+		if (span_simple(f, k, i, a, b))
+			sink_xy(k, b);
+		else
+			sample_piece(f, k, U[i], a, U[i + 1], b, 0);
 		a[0] = b[0];
 		a[1] = b[1];
 	}

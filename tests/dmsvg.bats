@@ -261,17 +261,20 @@ s.hausdorff(svg, ref, 0.3, "surface-1")
 	$CHECK xml "$T/e.svg"
 }
 
-@test "dmsvg: a deep zoom stays small and within the clipping rectangle" {
-	"$BIN/dmsvg" -s 200x100 -b 3.9,2.9,3.91,2.91 "$T/before.dm" > "$T/z.svg"
+@test "dmsvg: a deep zoom: small, within the clipping rectangle, on the curve there" {
+	# 20000 px per unit about C(0.5) = (4, 2.918...)
+	"$BIN/dmsvg" -s 200x200 -b 3.995,2.913,4.005,2.923 "$T/before.dm" > "$T/z.svg"
 	[ "$(wc -c < "$T/z.svg")" -lt 20000 ]
+	awk 'BEGIN { for (i = 0; i <= 20000; i++) printf "%.17g\n", 0.49 + i * 1e-6 }' > "$T/t"
+	"$BIN/dmeval" -f "$T/t" "$T/before.dm" > "$T/z.pts"
+	$CHECK path "$T/z.svg" 0,90,200,200,3.995,2.913,4.005,2.923,0 curve-1 "$T/z.pts" 0.3 clip
 	run $PY -c '
 import sys
 sys.path.insert(0, sys.argv[1] + "/svg")
 import check as s
 doc = s.load(sys.argv[2])
 pts = [p for poly in s.parse_d(s.by_id(doc, "curve-1").getAttribute("d")) for p in poly]
-assert pts, "nothing drawn"
-assert all(-200 <= x <= 400 and -100 <= y <= 200 for x, y in pts), pts
+assert all(-200 <= x <= 400 and -200 <= y <= 400 for x, y in pts), pts
 ' "$BATS_TEST_DIRNAME" "$T/z.svg"
 	echo "$output"
 	[ "$status" -eq 0 ]

@@ -7,15 +7,16 @@ that dmeval computes, and compared with what the SVG holds.
 
     check.py xml SVG
     check.py fit PTS AZ EL W H        -> prints the VIEW of the fitted window
-    check.py path SVG VIEW ID PTS TOL
+    check.py path SVG VIEW ID PTS TOL [clip]
     check.py paths SVG VIEW GROUP PTS TOL
     check.py mark SVG VIEW GROUP KIND X,Y,Z TOL
     check.py count SVG GROUP TAG N
     check.py text SVG GROUP STRING
 
 VIEW is "AZ,EL,W,H,X0,Y0,X1,Y1,M".  PTS is a file of "x y z" lines (dmeval's
-output; blank lines separate polylines).  Each command exits 1 with a
-message when the check fails.
+output; blank lines separate polylines).  With "clip", the reference
+points outside [-W, 2W] x [-H, 2H], where dmsvg(1) clips, are left out.
+Each command exits 1 with a message when the check fails.
 """
 import math
 import sys
@@ -147,6 +148,22 @@ def hausdorff(svg_polys, ref_polys, tol, what):
         fail("%s: distance above %g px" % (what, tol))
 
 
+def clipped(polys, v):
+    """The parts of polys inside [-W, 2W] x [-H, 2H]."""
+    out = []
+    for poly in polys:
+        cur = []
+        for p in poly:
+            if -v.w <= p[0] <= 2 * v.w and -v.h <= p[1] <= 2 * v.h:
+                cur.append(p)
+            elif cur:
+                out.append(cur)
+                cur = []
+        if cur:
+            out.append(cur)
+    return out
+
+
 def main(argv):
     if len(argv) < 2:
         fail("usage")
@@ -174,6 +191,8 @@ def main(argv):
         for pe in paths:
             svg_polys += parse_d(pe.getAttribute("d"))
         ref = [[v.pixel(p) for p in poly] for poly in read_pts(a[3])]
+        if len(a) > 5 and a[5] == "clip":
+            ref = clipped(ref, v)
         hausdorff(svg_polys, ref, float(a[4]), a[2])
         return
     if cmd == "mark":
