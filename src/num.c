@@ -25,10 +25,12 @@
  * tools/numtab.c.  Only integer arithmetic, so the text is the same on
  * every platform; 64x64->128 products use unsigned __int128 where the
  * compiler has it, else four 32-bit products (define NUM_PORTABLE to force
- * that; the unit test checks the two agree).
+ * that and the portable leading-zero count; the unit test checks that both
+ * builds agree).
  */
 #include <errno.h>
 #include <float.h>
+#include <limits.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -182,114 +184,13 @@ static const char DIGITS2[] =
 	"6061626364656667686970717273747576777879"
 	"8081828384858687888990919293949596979899";
 
-/* The decimal digits of f > 0 into d[0..n), most significant first. */
-static int
-digits(uint64_t f, char *d)
-{
-	char tmp[20];
-	int n = 20, len;
-
-	while (f >= 100) {
-		n -= 2;
-		memcpy(tmp + n, DIGITS2 + 2 * (f % 100), 2);
-		f /= 100;
-	}
-	if (f >= 10) {
-		n -= 2;
-		memcpy(tmp + n, DIGITS2 + 2 * f, 2);
-	} else
-		tmp[--n] = (char)('0' + f);
-	len = 20 - n;
-	memcpy(d, tmp + n, (size_t)len);
-	return len;
-}
-
-int
-num_format(char *buf, double x)
-{
-	uint64_t bits, c, f;
-	int bq, q, e10, n, E, len = 0, i;
-	char d[20];
-
-	memcpy(&bits, &x, sizeof bits);
-	if (bits >> 63)
-		buf[len++] = '-';
-	bq = (int)(bits >> MANT_BITS) & EXP_INF;
-	c = bits & MANT_MASK;
-	if (bq == EXP_INF) {
-		/* not a number of the format; written as C's %g does */
-		memcpy(buf + len, c ? "nan" : "inf", 4);
-		return len + 3;
-	}
-	if (bq == 0 && c == 0) {
-		buf[len++] = '0';
-		buf[len] = '\0';
-		return len;
-	}
-	if (bq != 0) {
-		c |= C_MIN;
-		q = bq - 1075;
-	} else
-		q = Q_MIN;
-	if (q < 0 && q > -MANT_BITS - 1 && (c & ((UINT64_C(1) << -q) - 1)) == 0) {
-		/* an integer below 2^53: its own digits are the shortest */
-		f = c >> -q;
-		e10 = 0;
-	} else
-		f = shortest(q, c, &e10);
-	while (f % 10 == 0) {
-		f /= 10;
-		e10++;
-	}
-	n = digits(f, d);
-	E = e10 + n - 1;	/* decimal exponent of the first digit */
-
-	if (E >= -5 && E < 0) {
-		buf[len++] = '0';
-		buf[len++] = '.';
-		for (i = 0; i < -E - 1; i++)
-			buf[len++] = '0';
-		memcpy(buf + len, d, (size_t)n);
-		len += n;
-	} else if (E >= 0 && E < 17) {
-		if (n <= E + 1) {
-			memcpy(buf + len, d, (size_t)n);
-			len += n;
-			for (i = n; i <= E; i++)
-				buf[len++] = '0';
-		} else {
-			memcpy(buf + len, d, (size_t)E + 1);
-			len += E + 1;
-			buf[len++] = '.';
-			memcpy(buf + len, d + E + 1, (size_t)(n - E - 1));
-			len += n - E - 1;
-		}
-	} else {
-		buf[len++] = d[0];
-		if (n > 1) {
-			buf[len++] = '.';
-			memcpy(buf + len, d + 1, (size_t)n - 1);
-			len += n - 1;
-		}
-		buf[len++] = 'e';
-		buf[len++] = E < 0 ? '-' : '+';
-		if (E < 0)
-			E = -E;
-		if (E >= 100) {
-			buf[len++] = (char)('0' + E / 100);
-			E %= 100;
-		}
-		memcpy(buf + len, DIGITS2 + 2 * E, 2);
-		len += 2;
-	}
-	buf[len] = '\0';
-	return len;
-}
-
 /* Leading zero bits of w != 0. */
 static int
 clz64(uint64_t w)
 {
+#if defined(__GNUC__) && ULLONG_MAX == 0xffffffffffffffffULL && !defined(NUM_PORTABLE)
+	return __builtin_clzll(w);
+#else
 	int n = 0;
 
 	if (!(w >> 32)) {
@@ -309,6 +210,153 @@ clz64(uint64_t w)
 		w <<= 1;
 	}
 	return n;
+#endif
+}
+
+/* Two digits of v < 100 at p. */
+static void
+put2(char *p, unsigned v)
+{
+	p[0] = DIGITS2[2 * v];
+	p[1] = DIGITS2[2 * v + 1];
+}
+
+/*
+ * The n decimal digits of f (f < 10^n) into p[0..n), most significant
+ * first: eight at a time in 32-bit arithmetic, then pairs.
+ */
+static void
+put_digits(char *p, uint64_t f, int n)
+{
+	char *end = p + n;
+	uint32_t v, a, b;
+
+	while (f >= 100000000) {
+		v = (uint32_t)(f % 100000000);
+		f /= 100000000;
+		a = v / 10000;
+		b = v % 10000;
+		end -= 8;
+		put2(end, a / 100);
+		put2(end + 2, a % 100);
+		put2(end + 4, b / 100);
+		put2(end + 6, b % 100);
+	}
+	v = (uint32_t)f;
+	while (v >= 100) {
+		end -= 2;
+		put2(end, v % 100);
+		v /= 100;
+	}
+	if (v >= 10)
+		put2(end - 2, v);
+	else
+		end[-1] = (char)('0' + v);
+}
+
+/* The number of decimal digits of f > 0. */
+static int
+ndigits(uint64_t f)
+{
+	static const uint64_t pow10[] = {
+		1ULL, 10ULL, 100ULL, 1000ULL, 10000ULL, 100000ULL, 1000000ULL,
+		10000000ULL, 100000000ULL, 1000000000ULL, 10000000000ULL,
+		100000000000ULL, 1000000000000ULL, 10000000000000ULL,
+		100000000000000ULL, 1000000000000000ULL, 10000000000000000ULL,
+		100000000000000000ULL, 1000000000000000000ULL,
+		10000000000000000000ULL
+	};
+	/* log10 2 ~ 1233 / 4096: a guess from the bit length, off by one at most */
+	int n = ((64 - clz64(f)) * 1233) >> 12;
+
+	return n + (n < 20 && f >= pow10[n]);
+}
+
+int
+num_format(char *buf, double x)
+{
+	uint64_t bits, c, f;
+	int bq, q, e10, n, E, i;
+	char *p = buf;
+
+	memcpy(&bits, &x, sizeof bits);
+	if (bits >> 63)
+		*p++ = '-';
+	bq = (int)(bits >> MANT_BITS) & EXP_INF;
+	c = bits & MANT_MASK;
+	if (bq == EXP_INF) {
+		/* not a number of the format; written as C's %g does */
+		memcpy(p, c ? "nan" : "inf", 4);
+		return (int)(p - buf) + 3;
+	}
+	if (bq == 0 && c == 0) {
+		*p++ = '0';
+		*p = '\0';
+		return (int)(p - buf);
+	}
+	if (bq != 0) {
+		c |= C_MIN;
+		q = bq - 1075;
+	} else
+		q = Q_MIN;
+	if (q < 0 && q > -MANT_BITS - 1 && (c & ((UINT64_C(1) << -q) - 1)) == 0) {
+		/* an integer below 2^53: its own digits are the shortest */
+		f = c >> -q;
+		e10 = 0;
+	} else
+		f = shortest(q, c, &e10);
+	while (f % 10 == 0) {
+		f /= 10;
+		e10++;
+	}
+	n = ndigits(f);
+	E = e10 + n - 1;	/* decimal exponent of the first digit */
+
+	if (E >= -5 && E < 0) {
+		/* 0.000ddd */
+		*p++ = '0';
+		*p++ = '.';
+		for (i = 0; i < -E - 1; i++)
+			*p++ = '0';
+		put_digits(p, f, n);
+		p += n;
+	} else if (E >= 0 && E < 17) {
+		if (n <= E + 1) {
+			/* ddd000 */
+			put_digits(p, f, n);
+			p += n;
+			for (i = n; i <= E; i++)
+				*p++ = '0';
+		} else {
+			/* ddd.ddd: the digits one place on, then the first E + 1 back */
+			put_digits(p + 1, f, n);
+			for (i = 0; i <= E; i++)
+				p[i] = p[i + 1];
+			p[E + 1] = '.';
+			p += n + 1;
+		}
+	} else {
+		/* d.ddde+XX */
+		put_digits(p + 1, f, n);
+		p[0] = p[1];
+		if (n > 1) {
+			p[1] = '.';
+			p += n + 1;
+		} else
+			p++;
+		*p++ = 'e';
+		*p++ = E < 0 ? '-' : '+';
+		if (E < 0)
+			E = -E;
+		if (E >= 100) {
+			*p++ = (char)('0' + E / 100);
+			E %= 100;
+		}
+		put2(p, (unsigned)E);
+		p += 2;
+	}
+	*p = '\0';
+	return (int)(p - buf);
 }
 
 /*
@@ -380,40 +428,98 @@ struct scan {
 
 #define EXP_SAT	100000000LL	/* beyond any double, either way */
 
+/* s[0..8) as a little-endian word (one load where the compiler can). */
+static uint64_t
+load8(const char *s)
+{
+	const unsigned char *u = (const unsigned char *)s;
+
+	return (uint64_t)u[0] | (uint64_t)u[1] << 8 | (uint64_t)u[2] << 16 |
+	    (uint64_t)u[3] << 24 | (uint64_t)u[4] << 32 | (uint64_t)u[5] << 40 |
+	    (uint64_t)u[6] << 48 | (uint64_t)u[7] << 56;
+}
+
+/* All eight bytes of v are '0'..'9' (each byte's high nibble 3, and so after adding 6). */
+static int
+eight_digits(uint64_t v)
+{
+	return ((v & 0xf0f0f0f0f0f0f0f0ULL) |
+	    (((v + 0x0606060606060606ULL) & 0xf0f0f0f0f0f0f0f0ULL) >> 4)) ==
+	    0x3333333333333333ULL;
+}
+
+/*
+ * The value of eight digits, the first in the low byte: pairs, then
+ * quadruples, then the whole, by multiplications that add shifted copies
+ * (the eight-at-a-time technique of Lemire's paper above).
+ */
+static uint32_t
+parse8(uint64_t v)
+{
+	v -= 0x3030303030303030ULL;
+	v = v * 10 + (v >> 8);
+	v = ((v & 0x000000ff000000ffULL) * (100 + (1000000ULL << 32)) +
+	    ((v >> 16) & 0x000000ff000000ffULL) * (1 + (10000ULL << 32))) >> 32;
+	return (uint32_t)v;
+}
+
+static int
+isdigit_c(char c)
+{
+	return (unsigned)(c - '0') <= 9;
+}
+
+/*
+ * A run of digits at s[i..len) into sc->w, at most 19 significant digits
+ * in all (*nsig so far); returns the index after the run.  *kept gets how
+ * many digits are accounted for in w's scale (leading zeros and the digits
+ * taken); the others only set sc->trunc when not zero.
+ */
+static size_t
+digit_run(const char *s, size_t len, size_t i, struct scan *sc, int *nsig,
+    size_t *kept)
+{
+	size_t start = i;
+	uint64_t w = sc->w, v;
+
+	if (*nsig == 0)
+		while (i < len && s[i] == '0')
+			i++;
+	while (*nsig <= 11 && len - i >= 8 && eight_digits(v = load8(s + i))) {
+		w = w * 100000000 + parse8(v);
+		*nsig += 8;
+		i += 8;
+	}
+	for (; *nsig < 19 && i < len && isdigit_c(s[i]); i++, ++*nsig)
+		w = 10 * w + (uint64_t)(s[i] - '0');
+	*kept = i - start;
+	for (; i < len && isdigit_c(s[i]); i++)
+		sc->trunc |= s[i] != '0';
+	sc->w = w;
+	return i;
+}
+
 static int
 scan(const char *s, size_t len, struct scan *sc)
 {
-	size_t i = 0, nd = 0;
-	int nsig = 0, d, eneg = 0, ne = 0;
-	uint64_t w = 0;
-	long long e10 = 0, ex = 0;
+	size_t i = 0, j, nd, kept;
+	int nsig = 0, eneg = 0, ne = 0;
+	long long e10, ex = 0;
 
 	sc->neg = 0;
 	sc->trunc = 0;
+	sc->w = 0;
 	if (i < len && (s[i] == '+' || s[i] == '-'))
 		sc->neg = s[i++] == '-';
-	for (; i < len && (d = s[i] - '0') >= 0 && d <= 9; i++, nd++) {
-		if (nsig < 19) {
-			if (nsig > 0 || d) {
-				w = 10 * w + (uint64_t)d;
-				nsig++;
-			}
-		} else {
-			e10++;
-			sc->trunc |= d != 0;
-		}
-	}
+	j = i;
+	i = digit_run(s, len, i, sc, &nsig, &kept);
+	nd = i - j;
+	e10 = (long long)(nd - kept);	/* integer digits beyond the 19th */
 	if (i < len && s[i] == '.') {
-		for (i++; i < len && (d = s[i] - '0') >= 0 && d <= 9; i++, nd++) {
-			if (nsig < 19) {
-				if (nsig > 0 || d) {
-					w = 10 * w + (uint64_t)d;
-					nsig++;
-				}
-				e10--;
-			} else
-				sc->trunc |= d != 0;
-		}
+		j = ++i;
+		i = digit_run(s, len, i, sc, &nsig, &kept);
+		nd += i - j;
+		e10 -= (long long)kept;	/* fraction digits in w, and zeros before them */
 	}
 	if (nd == 0)
 		return NUM_SYNTAX;
@@ -422,9 +528,9 @@ scan(const char *s, size_t len, struct scan *sc)
 		i++;
 		if (i < len && (s[i] == '+' || s[i] == '-'))
 			eneg = s[i++] == '-';
-		for (; i < len && (d = s[i] - '0') >= 0 && d <= 9; i++, ne++)
+		for (; i < len && isdigit_c(s[i]); i++, ne++)
 			if (ex < EXP_SAT)
-				ex = 10 * ex + d;
+				ex = 10 * ex + (s[i] - '0');
 		if (ne == 0)
 			return NUM_SYNTAX;
 		if (eneg)
@@ -432,7 +538,6 @@ scan(const char *s, size_t len, struct scan *sc)
 	}
 	if (i != len)
 		return NUM_SYNTAX;
-	sc->w = w;
 	sc->ex = ex;
 	sc->e10 = e10 + ex;
 	return NUM_OK;
