@@ -79,3 +79,31 @@ clean:
 
 .PHONY: all check check-full install lint bench demo interop figures clean
 .SECONDARY: $(LIBOBJ)
+
+# Hardening (issue 7).  make asan: the tools and unit tests built with
+# AddressSanitizer and UBSan into build-asan/; make asan-check: the whole
+# of make check against that build, halting on the first UBSan report
+# and with leak detection on.  DM_SANITIZED tells tests/hostile.bats not
+# to set ulimit -v (ASan reserves terabytes of address space) and to give
+# the slower build more time.
+ASANFLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g
+ASANMAKE = $(MAKE) B=build-asan BIN=build-asan/bin CFLAGS="$(CFLAGS) $(ASANFLAGS)"
+
+asan:
+	$(ASANMAKE) all $(patsubst tests/unit/%.c, build-asan/%, $(UNITSRC))
+
+asan-check:
+	UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
+	    DM_SANITIZED=1 $(ASANMAKE) check
+
+# libFuzzer harnesses (tests/fuzz/), each run for FUZZ_SECONDS (default 60).
+fuzz:
+	@sh tests/fuzz/run
+
+# The bats suite with every tool run under valgrind: tests/valgrind makes
+# build-valgrind/bin, a script per tool that execs valgrind on bin/TOOL,
+# and fails when any run reported an error or a leak.
+valgrind: all
+	@sh tests/valgrind
+
+.PHONY: asan asan-check fuzz valgrind
