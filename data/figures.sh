@@ -12,6 +12,9 @@ out=data/figures
 mkdir -p "$out"
 made=0 skipped=0
 
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/dm-figures.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+
 # The first curve of a stream without the records after it: the curve as
 # the example starts, before any manipulation.
 original() {
@@ -19,61 +22,72 @@ original() {
 }
 
 have() {
-	for f in "$@"; do
-		if [ ! -e "$f" ]; then
-			echo "figures: skipped: no $f" >&2
-			skipped=$((skipped + 1))
-			return 1
-		fi
-	done
+	if [ ! -e "$1" ]; then
+		echo "figures: skipped: no $1" >&2
+		skipped=$((skipped + 1))
+		return 1
+	fi
 	return 0
 }
 
-done_fig() {
-	echo "figures: $1"
+# solve FILE OUT [DMSOLVE OPTIONS]: the manipulated curve, into a file
+# first (a POSIX pipeline hides the status of all but its last stage).
+solve() {
+	f=$1 o=$2
+	shift 2
+	"$BIN/dmsolve" "$@" "$f" > "$o" || { echo "figures: dmsolve $* $f failed" >&2; exit 1; }
+}
+
+# figure NAME FILE SOLVED [DMSVG OPTIONS]: the example's curve before and
+# after the manipulation, with the constraints.
+figure() {
+	name=$1 f=$2 solved=$3
+	shift 3
+	{ original "$f"; cat "$solved"; } > "$tmp/$name.dm"
+	"$BIN/dmsvg" "$@" -o "$out/$name.svg" "$tmp/$name.dm"
+	echo "figures: $out/$name.svg"
 	made=$((made + 1))
 }
 
 # Example 1: a cubic B-spline, five point constraints.
 if have data/ex1; then
-	{ original data/ex1; "$BIN/dmsolve" data/ex1; } |
-	    "$BIN/dmsvg" -s 640x400 -l curve,polygon,constraints,legend -o "$out/ex1.svg"
-	done_fig "$out/ex1.svg"
+	solve data/ex1 "$tmp/ex1"
+	figure ex1 data/ex1 "$tmp/ex1" -s 640x400 -l curve,polygon,constraints,legend
 fi
 
 # Example 2: a cubic NURBS, the same constraints with the default weights
-# (the paper's Fig. 12b) and with the third one's raised to 3.900495
-# (Fig. 12c).
+# (the paper's Fig. 12b) and with the third one's raised from 1.492517 to
+# 3.900495 (Fig. 12c).
 if have data/ex2; then
-	{
-		original data/ex2
-		"$BIN/dmsolve" data/ex2
-	} | "$BIN/dmsvg" -s 640x400 -o "$out/ex2-default.svg"
-	done_fig "$out/ex2-default.svg"
-	{
-		original data/ex2
-		"$BIN/dmsolve" -W 2=3.900495 data/ex2
-	} | "$BIN/dmsvg" -s 640x400 -o "$out/ex2-weight.svg"
-	done_fig "$out/ex2-weight.svg"
+	solve data/ex2 "$tmp/ex2"
+	figure ex2-default data/ex2 "$tmp/ex2" -s 640x400 -l curve,polygon,constraints,legend
+	solve data/ex2 "$tmp/ex2w" -W 3=3.900495
+	figure ex2-weight data/ex2 "$tmp/ex2w" -s 640x400 -l curve,polygon,constraints,legend
 fi
 
 # Example 3: a straight line of 18 control points, dragged step by step
 # into a face silhouette; data/ex3 is the line followed by its drags.
 if have data/ex3; then
-	{ original data/ex3; "$BIN/dmsolve" data/ex3; } |
-	    "$BIN/dmsvg" -s 480x640 -o "$out/ex3.svg"
-	done_fig "$out/ex3.svg"
+	solve data/ex3 "$tmp/ex3"
+	figure ex3 data/ex3 "$tmp/ex3" -s 480x640
 fi
 
-# Example 4: the pot.  Its section (a straight cubic NURBS line and five
-# constraints), then the section revolved into the pot's surface.
+# Example 4: the pot.  Its section (a straight cubic NURBS line, x the
+# radius and y the height, and five constraints), then the section
+# revolved about y into the pot's surface with the section on it, seen
+# from 25 degrees above
+# (elevation 90 + 25 puts the y axis up: dmsvg(1)).
 if have data/ex4; then
-	{ original data/ex4; "$BIN/dmsolve" data/ex4; } |
-	    "$BIN/dmsvg" -s 480x640 -o "$out/ex4-section.svg"
-	done_fig "$out/ex4-section.svg"
-	"$BIN/dmsolve" data/ex4 | "$BIN/dmrevolve" |
-	    "$BIN/dmsvg" -v 20,25 -s 640x640 -o "$out/ex4-pot.svg"
-	done_fig "$out/ex4-pot.svg"
+	solve data/ex4 "$tmp/ex4"
+	figure ex4-section data/ex4 "$tmp/ex4" -s 400x640
+	"$BIN/dmrevolve" -a y -o "$tmp/pot.dm" "$tmp/ex4"
+	# the section drawn over the surface it makes
+	original "$tmp/ex4" | awk '$1 == "curve" { $0 = "curve section" } { print }' |
+	    cat - "$tmp/pot.dm" > "$tmp/pot-section.dm"
+	"$BIN/dmsvg" -v 0,115 -s 640x640 -l surface,curve,legend -o "$out/ex4-pot.svg" \
+	    "$tmp/pot-section.dm"
+	echo "figures: $out/ex4-pot.svg"
+	made=$((made + 1))
 fi
 
 echo "figures: $made made in $out, $skipped examples skipped"
