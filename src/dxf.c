@@ -31,7 +31,7 @@ pt_push(struct ptbuf *b, const double x[3], struct dm_err *e)
 {
 	if (*b->budget <= 0)
 		return dm_errf(e, NULL, 0,
-		    "drawing needs more than %ld sampled points: ask for fewer (-n, -e)",
+		    "drawing needs more than %ld sampled points: ask for fewer (a smaller -n, a larger -e)",
 		    DXF_MAXPOINTS);
 	if (b->n == b->cap) {
 		long cap = b->cap ? 2 * b->cap : 256;

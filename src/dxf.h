@@ -17,7 +17,7 @@
 #include "out.h"
 
 #define DXF_MAXLAYER	31		/* a layer name's bytes, as R12 allows */
-#define DXF_MAXPOINTS	10000000L	/* most sampled points of one drawing */
+#define DXF_MAXPOINTS	2000000L	/* most sampled points of one drawing */
 #define DXF_MAXMESH	32767		/* a polyface's vertices or faces (16 bits) */
 #define DXF_MAXREFINE	24		/* halvings of a chord, at most, for -e */
 

@@ -8,47 +8,15 @@
 
 bats_require_minimum_version 1.5.0
 
+load bats-helpers
+
 setup() {
 	: "${BIN:=$BATS_TEST_DIRNAME/../bin}"
 	T=$BATS_TEST_TMPDIR
-	# non-uniform knots, non-planar
-	cat > "$T/cubic.dm" <<-'EOF'
-	curve my.pot:v2
-	degree 3
-	knots 0 0 0 0 0.3 0.5 0.5 1 1 1 1
-	cp 1 0 0
-	cp 0 0.5 0
-	cp 2 1 1
-	cp 1.5 2 -1
-	cp 0.5 3 0.2
-	cp 3 4 0.1
-	cp 2 5 0
-	end
-	EOF
-	# the rational unit circle of radius 3, closed, in the xy-plane
-	cat > "$T/circle.dm" <<-'EOF'
-	curve ring
-	degree 2
-	knots 0 0 0 0.25 0.25 0.5 0.5 0.75 0.75 1 1 1
-	cp 3 0 0 1
-	cp 3 3 0 0.70710678118654757
-	cp 0 3 0 1
-	cp -3 3 0 0.70710678118654757
-	cp -3 0 0 1
-	cp -3 -3 0 0.70710678118654757
-	cp 0 -3 0 1
-	cp 3 -3 0 0.70710678118654757
-	cp 3 0 0 1
-	end
-	EOF
-	cat > "$T/line.dm" <<-'EOF'
-	curve
-	degree 2
-	cp 0 0 0
-	cp 1 1 1
-	cp 3 3 3
-	end
-	EOF
+	# vase.dm: non-planar, uneven knots; ring.dm: a rational circle of
+	# radius 3; line.dm: control points on a line
+	S=$BATS_TEST_DIRNAME/sweep
+	sed 's/^curve vase$/curve my.pot:v2/' "$S/vase.dm" > "$T/cubic.dm"
 	"$BIN/dmrevolve" -a y "$T/cubic.dm" > "$T/surf.dm"
 }
 
@@ -113,7 +81,7 @@ EOF"
 		[ "$output" = "$((3 * n + 1)) points, 0 differ" ] || { echo "-n $n: $output"; false; }
 	done
 	# and the comparison notices a different curve
-	"$BIN/dmeval" -f "$T/t.txt" "$T/circle.dm" > "$T/e.txt" 2>/dev/null || true
+	"$BIN/dmeval" -f "$T/t.txt" "$S/ring.dm" > "$T/e.txt" 2>/dev/null || true
 	run compare "$T/e.txt" "$T/v.txt"
 	[[ "$output" != *", 0 differ" ]]
 }
@@ -161,7 +129,7 @@ EOF"
 @test "dmdxf: -e TOL: vertices on the circle, every chord within TOL of it, not needlessly fine" {
 	local counts=()
 	for tol in 0.1 0.001 1e-6; do
-		"$BIN/dmdxf" -e $tol "$T/circle.dm" > "$T/a.dxf"
+		"$BIN/dmdxf" -e $tol "$S/ring.dm" > "$T/a.dxf"
 		vertices "$T/a.dxf" > "$T/v.txt"
 		run awk -v tol=$tol -v R=3 'function abs(a) { return a < 0 ? -a : a }
 		{ r = sqrt($1^2 + $2^2 + $3^2); if (abs(r - R) > 1e-12) off++
@@ -181,7 +149,7 @@ EOF"
 }
 
 @test "dmdxf: -s writes R2000 SPLINEs with the curve's degree, knots, weights and control points" {
-	"$BIN/dmdxf" -s "$T/circle.dm" > "$T/a.dxf"
+	"$BIN/dmdxf" -s "$S/ring.dm" > "$T/a.dxf"
 	pairs "$T/a.dxf" > "$T/p.txt"
 	grep -q "$(printf '^1\tAC1015$')" "$T/p.txt"
 	awk -F '\t' '$2 == "SPLINE" { s = 1; next } s && $1 == 0 { s = 0 } s' "$T/p.txt" > "$T/s.txt"
@@ -192,17 +160,17 @@ EOF"
 	[ "$(awk -F '\t' '$1 == 70 { print $2 }' "$T/s.txt")" = 13 ]
 	[ "$(awk -F '\t' '$1 ~ /^2[123]0$/ { printf "%s ", $2 }' "$T/s.txt")" = "0 0 1 " ]
 	[ "$(awk -F '\t' '$1 == 40 { printf "%s ", $2 }' "$T/s.txt")" = \
-	    "$(awk '$1 == "knots" { for (i = 2; i <= NF; i++) printf "%s ", $i }' "$T/circle.dm")" ]
+	    "$(awk '$1 == "knots" { for (i = 2; i <= NF; i++) printf "%s ", $i }' "$S/ring.dm")" ]
 	[ "$(awk -F '\t' '$1 == 41 { printf "%s ", $2 }' "$T/s.txt")" = "1 0.7071067811865476 1 0.7071067811865476 1 0.7071067811865476 1 0.7071067811865476 1 " ]
 	[ "$(awk -F '\t' '$1 == 10 { x = $2 } $1 == 20 { y = $2 } $1 == 30 { printf "%s %s %s;", x, y, $2 }' "$T/s.txt")" = \
-	    "$("$BIN/dmrevolve" -t 1 "$T/circle.dm" >/dev/null; awk '$1 == "cp" { printf "%s %s %s;", $2, $3, $4 }' "$T/circle.dm")" ]
+	    "$("$BIN/dmrevolve" -t 1 "$S/ring.dm" >/dev/null; awk '$1 == "cp" { printf "%s %s %s;", $2, $3, $4 }' "$S/ring.dm")" ]
 }
 
 @test "dmdxf: SPLINE flags: non-planar 0, linear 24 with a normal of the line" {
 	"$BIN/dmdxf" -s "$T/cubic.dm" > "$T/a.dxf"
 	[ "$(pairs "$T/a.dxf" | awk -F '\t' '$2 == "SPLINE" { s = 1 } s && $1 == 70 { print $2; exit }')" = 0 ]
 	! pairs "$T/a.dxf" | grep -q "$(printf '^210\t')"
-	"$BIN/dmdxf" -s "$T/line.dm" > "$T/b.dxf"
+	"$BIN/dmdxf" -s "$S/line.dm" > "$T/b.dxf"
 	run sh -c "awk -F '\t' '\$2 == \"SPLINE\" { s = 1 } s && \$1 == 70 { f = \$2 } s && \$1 == 210 { x = \$2 } s && \$1 == 220 { y = \$2 } s && \$1 == 230 { z = \$2 }
 	    END { print f, (x + y + z) * (x + y + z) < 1e-24, (x * x + y * y + z * z - 1)^2 < 1e-24 }' <<'EOF'
 $(pairs "$T/b.dxf")
@@ -211,7 +179,7 @@ EOF"
 }
 
 @test "dmdxf: -s handles are unique, below \$HANDSEED, and every owner exists" {
-	cat "$T/cubic.dm" "$T/circle.dm" "$T/surf.dm" | grep -v '^dm' > "$T/all.dm"
+	cat "$T/cubic.dm" "$S/ring.dm" "$T/surf.dm" | grep -v '^dm' > "$T/all.dm"
 	for f in "" -f; do
 		"$BIN/dmdxf" -s $f -n 2 "$T/all.dm" > "$T/a.dxf"
 		pairs "$T/a.dxf" > "$T/p.txt"
@@ -236,7 +204,8 @@ EOF"
 }
 
 @test "dmdxf: one layer per name, sanitised to A-Z 0-9 \$ - _, unnamed on 0" {
-	{ cat "$T/cubic.dm" "$T/line.dm"; sed 's/curve ring/curve my-pot.v2/' "$T/circle.dm"; cat "$T/circle.dm"; } > "$T/all.dm"
+	{ cat "$T/cubic.dm" "$S/line.dm"; sed 's/curve ring/curve my-pot.v2/' "$S/ring.dm"; cat "$S/ring.dm"; } |
+	    grep -v '^dm' > "$T/all.dm"
 	"$BIN/dmdxf" "$T/all.dm" > "$T/a.dxf"
 	[ "$(pairs "$T/a.dxf" | awk -F '\t' '$2 == "POLYLINE" { p = 1; next } p && $1 == 8 { printf "%s ", $2; p = 0 }')" = \
 	    "MY_POT_V2 0 MY-POT_V2 RING " ]
@@ -267,26 +236,23 @@ EOF"
 
 @test "dmdxf: too large a polyface, a bad record: exit 1, FILE:LINE, nothing on stdout" {
 	echo keep > "$T/out.dxf"
-	run --separate-stderr "$BIN/dmdxf" -n 100,100 -o "$T/out.dxf" "$T/surf.dm"
-	[ "$status" -eq 1 ]
-	[ -z "$output" ]
-	[[ "$stderr" == "dmdxf: $T/surf.dm:2: a polyface mesh of 301 x 401 vertices exceeds DXF's 32767"* ]]
+	expect_bad_input "dmdxf: $T/surf.dm:2: a polyface mesh of 301 x 401 vertices exceeds DXF's 32767" "-f" \
+	    "$BIN/dmdxf" -n 100,100 -o "$T/out.dxf" "$T/surf.dm"
 	[ "$(cat "$T/out.dxf")" = keep ]
 	run "$BIN/dmdxf" -f -n 100,100 "$T/surf.dm"
 	[ "$status" -eq 0 ]
+	expect_bad_input "dmdxf: $T/surf.dm:2: " "sampled points" "$BIN/dmdxf" -f -n 1000000 "$T/surf.dm"
+	expect_bad_input "dmdxf: $S/ring.dm:3: drawing needs more than 2000000 sampled points" "-e" \
+	    "$BIN/dmdxf" -e 1e-300 "$S/ring.dm"
 	printf 'curve\ndegree 1\ncp 0 0 0\ncp 1 0 0 2\nend\n' > "$T/bad.dm"
-	run --separate-stderr "$BIN/dmdxf" "$T/bad.dm"
-	[ "$status" -eq 1 ]
-	[ -z "$output" ]
-	[[ "$stderr" == "dmdxf: $T/bad.dm:4: "* ]]
-	[ "$(printf '%s\n' "$stderr" | wc -l)" -eq 1 ]
+	expect_bad_input "dmdxf: $T/bad.dm:4: " "" "$BIN/dmdxf" "$T/bad.dm"
 }
 
 @test "dmdxf: usage errors exit 2, -h exits 0" {
-	for args in "-n 0" "-n 2,0" "-n x" "-n 1,2,3" "-e 0" "-e -1" "-e x" "-q"; do
-		run "$BIN/dmdxf" $args "$T/cubic.dm"
-		[ "$status" -eq 2 ] || { echo "$args: $status"; false; }
+	for args in "-n 0" "-n 2,0" "-n x" "-n 1,2,3" "-n 1000001" "-e 0" "-e -1" "-e x" "-q"; do
+		expect_usage "$BIN/dmdxf" $args "$T/cubic.dm"
 	done
+	expect_usage "$BIN/dmdxf" "$T/cubic.dm" "$T/cubic.dm"
 	run "$BIN/dmdxf" -h
 	[ "$status" -eq 0 ]
 	[[ "$output" == "usage: dmdxf"* ]]

@@ -6,30 +6,13 @@
 
 bats_require_minimum_version 1.5.0
 
+load bats-helpers
+
 setup() {
 	: "${BIN:=$BATS_TEST_DIRNAME/../bin}"
 	T=$BATS_TEST_TMPDIR
-	cat > "$T/cubic.dm" <<-'EOF'
-	curve wall
-	degree 3
-	knots 0 0 0 0 0.3 0.5 1 1 1 1
-	cp 1 0 0
-	cp 0 0.5 0
-	cp 2 1 1
-	cp 1.5 2 -1
-	cp 0.5 3 0.2
-	cp 3 4 0.1
-	end
-	EOF
-	# the rational quarter circle of radius 2
-	cat > "$T/quarter.dm" <<-'EOF'
-	curve quarter
-	degree 2
-	cp 2 0 0 1
-	cp 2 2 0 0.70710678118654757
-	cp 0 2 0 1
-	end
-	EOF
+	# vase.dm: a non-planar cubic; quarter.dm: a rational quarter circle
+	S=$BATS_TEST_DIRNAME/sweep
 }
 
 # check PROFILE DX DY DZ [CX CY CZ]: extrudes by D, compares with the
@@ -51,7 +34,7 @@ check() {
 }
 
 @test "dmextrude: the v = 1 row is the profile moved by the vector, rows between on the segment" {
-	for prof in "$T/cubic.dm" "$T/quarter.dm"; do
+	for prof in "$S/vase.dm" "$S/quarter.dm"; do
 		for d in "0 0 1" "0.5 -2 3" "-1e3 0 0"; do
 			run check "$prof" $d
 			[ "$output" = "bad 0 of 115" ] || { echo "$prof $d: $output"; false; }
@@ -60,24 +43,24 @@ check() {
 }
 
 @test "dmextrude: the check fails for another vector" {
-	run check "$T/cubic.dm" 0 0 1 0 0 1.001
+	run check "$S/vase.dm" 0 0 1 0 0 1.001
 	[ "$output" = "bad 92 of 115" ]
 }
 
 @test "dmextrude: degree 1 in v, two rows, rational stays rational with the profile's weights" {
-	run "$BIN/dmextrude" -d 1,2,3 "$T/quarter.dm"
+	run "$BIN/dmextrude" -d 1,2,3 "$S/quarter.dm"
 	[ "$status" -eq 0 ]
 	[[ "$output" == *"surface quarter"* ]]
 	[[ "$output" == *"degree 2 1"* ]]
 	[[ "$output" == *"size 3 2"* ]]
 	[ "$(echo "$output" | grep '^cp' | sed -n 3,4p | tr '\n' ';')" = \
 	    "cp 2 2 0 0.7071067811865476;cp 3 4 3 0.7071067811865476;" ]
-	run "$BIN/dmextrude" -d 1,2,3 "$T/cubic.dm"
-	[ "$(echo "$output" | grep -c '^cp [^ ]* [^ ]* [^ ]*$')" -eq 12 ]
+	run "$BIN/dmextrude" -d 1,2,3 "$S/vase.dm"
+	[ "$(echo "$output" | grep -c '^cp [^ ]* [^ ]* [^ ]*$')" -eq 14 ]
 }
 
 @test "dmextrude: constraints dropped, several curves, deterministic, -o" {
-	{ cat "$T/cubic.dm"; echo "point 0.5 1 1 1"; echo "force 0.2 0 1 0"; cat "$T/quarter.dm"; } > "$T/two.dm"
+	{ grep -v '^dm' "$S/vase.dm"; echo "point 0.5 1 1 1"; echo "force 0.2 0 1 0"; cat "$S/quarter.dm"; } > "$T/two.dm"
 	"$BIN/dmextrude" -d 0,0,2 "$T/two.dm" > "$T/a"
 	"$BIN/dmextrude" -d 0,0,2 -o "$T/b" - < "$T/two.dm"
 	cmp "$T/a" "$T/b"
@@ -86,30 +69,22 @@ check() {
 }
 
 @test "dmextrude: a zero vector, a surface input, a bad record: exit 1, one line, nothing on stdout" {
-	run --separate-stderr "$BIN/dmextrude" -d 0,0,0 "$T/cubic.dm"
-	[ "$status" -eq 1 ]
-	[ -z "$output" ]
-	[ "$stderr" = "dmextrude: extrusion vector is zero" ]
-	"$BIN/dmextrude" -d 0,0,1 "$T/cubic.dm" > "$T/s.dm"
-	run --separate-stderr "$BIN/dmextrude" -d 0,0,1 "$T/s.dm"
-	[ "$status" -eq 1 ]
-	[ -z "$output" ]
-	[ "$stderr" = "dmextrude: $T/s.dm:2: a surface cannot be swept: only curves can" ]
+	expect_bad_input "dmextrude: extrusion vector is zero" "" "$BIN/dmextrude" -d 0,0,0 "$S/vase.dm"
+	# a component too small for a double reads as 0
+	expect_bad_input "dmextrude: extrusion vector is zero" "" "$BIN/dmextrude" -d 0,1e-400,0 "$S/vase.dm"
+	"$BIN/dmextrude" -d 0,0,1 "$S/vase.dm" > "$T/s.dm"
+	expect_bad_input "dmextrude: $T/s.dm:2: a surface cannot be swept: only curves can" "" \
+	    "$BIN/dmextrude" -d 0,0,1 "$T/s.dm"
 	printf 'curve\ndegree 2\ncp 0 0 0\ncp 1 1 0\nend\n' > "$T/bad.dm"
-	run --separate-stderr "$BIN/dmextrude" -d 0,0,1 "$T/bad.dm"
-	[ "$status" -eq 1 ]
-	[ -z "$output" ]
-	[[ "$stderr" == "dmextrude: $T/bad.dm:"[0-9]*": "* ]]
-	[ "$(printf '%s\n' "$stderr" | wc -l)" -eq 1 ]
+	expect_bad_input "dmextrude: $T/bad.dm:" "control points" "$BIN/dmextrude" -d 0,0,1 "$T/bad.dm"
 }
 
 @test "dmextrude: usage errors exit 2, -h exits 0" {
-	run "$BIN/dmextrude" "$T/cubic.dm"
-	[ "$status" -eq 2 ]
-	run "$BIN/dmextrude" -d 1,2 "$T/cubic.dm"
-	[ "$status" -eq 2 ]
-	run "$BIN/dmextrude" -d 1,2,z "$T/cubic.dm"
-	[ "$status" -eq 2 ]
+	expect_usage "$BIN/dmextrude" "$S/vase.dm"
+	for d in 1,2 1,2,z 1,2,3,4 1e400,0,0; do
+		expect_usage "$BIN/dmextrude" -d "$d" "$S/vase.dm"
+	done
+	expect_usage "$BIN/dmextrude" -d 0,0,1 "$S/vase.dm" "$S/vase.dm"
 	run "$BIN/dmextrude" -h
 	[ "$status" -eq 0 ]
 	[[ "$output" == "usage: dmextrude"* ]]

@@ -8,32 +8,14 @@
 
 bats_require_minimum_version 1.5.0
 
+load bats-helpers
+
 setup() {
 	: "${BIN:=$BATS_TEST_DIRNAME/../bin}"
 	T=$BATS_TEST_TMPDIR
-	# a non-planar cubic with uneven knots, one control point on the y axis
-	cat > "$T/cubic.dm" <<-'EOF'
-	dm 1
-	curve vase
-	degree 3
-	knots 0 0 0 0 0.3 0.5 1 1 1 1
-	cp 1 0 0
-	cp 0 0.5 0
-	cp 2 1 1
-	cp 1.5 2 -1
-	cp 0.5 3 0.2
-	cp 3 4 0.1
-	end
-	EOF
-	# the rational quadratic quarter circle of radius 2 in the xy-plane
-	cat > "$T/quarter.dm" <<-'EOF'
-	curve quarter
-	degree 2
-	cp 2 0 0 1
-	cp 2 2 0 0.70710678118654757
-	cp 0 2 0 1
-	end
-	EOF
+	# vase.dm: a non-planar cubic, one control point on the y axis;
+	# quarter.dm: the rational quarter circle of radius 2
+	S=$BATS_TEST_DIRNAME/sweep
 }
 
 # check PROFILE AXIS-OPTION OX OY OZ DX DY DZ DEGREES
@@ -81,7 +63,7 @@ check() {
 }
 
 @test "dmrevolve: radius and height kept about x, y, z and a skew axis, 5 angles, two profiles" {
-	for prof in "$T/cubic.dm" "$T/quarter.dm"; do
+	for prof in "$S/vase.dm" "$S/quarter.dm"; do
 		for deg in 90 180 270 360 137; do
 			for axis in "-a x|0 0 0 1 0 0" "-a y|0 0 0 0 1 0" "-a z|0 0 0 0 0 1" \
 			    "-A 1,2,-1,1,1,2|1 2 -1 1 1 2" "|0 0 0 0 1 0"; do
@@ -100,31 +82,31 @@ check() {
 
 @test "dmrevolve: the check itself fails on a surface that is not the revolution" {
 	# a wrong axis must show: revolve about z, check about y
-	"$BIN/dmrevolve" -a z -t 137 "$T/cubic.dm" > "$T/s.dm"
+	"$BIN/dmrevolve" -a z -t 137 "$S/vase.dm" > "$T/s.dm"
 	"$BIN/dmeval" -n 17,29 "$T/s.dm" > "$T/s.txt"
-	"$BIN/dmeval" -n 17 "$T/cubic.dm" > "$T/c.txt"
-	run check "$T/cubic.dm" "-a z" 0 0 0 0 1 0 137
+	"$BIN/dmeval" -n 17 "$S/vase.dm" > "$T/c.txt"
+	run check "$S/vase.dm" "-a z" 0 0 0 0 1 0 137
 	[[ "$output" != "bad 0 of"* ]]
 }
 
 @test "dmrevolve: the quarter circle about y makes the sphere of radius 2" {
-	"$BIN/dmrevolve" "$T/quarter.dm" | "$BIN/dmeval" -n 21,41 > "$T/s.txt"
+	"$BIN/dmrevolve" "$S/quarter.dm" | "$BIN/dmeval" -n 21,41 > "$T/s.txt"
 	run awk 'NF { n++; r = sqrt($1^2 + $2^2 + $3^2); if (r - 2 > 1e-14 || 2 - r > 1e-14) bad++ }
 	    END { print n, bad + 0 }' "$T/s.txt"
 	[ "$output" = "861 0" ]
 }
 
 @test "dmrevolve: the net is A8.1's: degree 2 in v, arcs of at most 90 degrees, exact quarter points" {
-	run "$BIN/dmrevolve" -a z -t 270 "$T/quarter.dm"
+	run "$BIN/dmrevolve" -a z -t 270 "$S/quarter.dm"
 	[ "$status" -eq 0 ]
 	[[ "$output" == *"surface quarter"* ]]
 	[[ "$output" == *"degree 2 2"* ]]
 	[[ "$output" == *"size 3 7"* ]]
 	# the corner of the first arc of the first profile point (2, 0, 0)
 	[ "$(echo "$output" | grep '^cp' | sed -n 2p)" = "cp 2 2 0 0.7071067811865476" ]
-	run "$BIN/dmrevolve" -t 90 "$T/quarter.dm"
+	run "$BIN/dmrevolve" -t 90 "$S/quarter.dm"
 	[[ "$output" == *"size 3 3"* ]]
-	run "$BIN/dmrevolve" -t 90.5 "$T/quarter.dm"
+	run "$BIN/dmrevolve" -t 90.5 "$S/quarter.dm"
 	[[ "$output" == *"size 3 5"* ]]
 }
 
@@ -144,84 +126,67 @@ check() {
 }
 
 @test "dmrevolve: several curves give several surfaces, constraints and stiffness dropped" {
-	cat "$T/cubic.dm" > "$T/two.dm"
+	grep -v '^dm' "$S/vase.dm" > "$T/two.dm"
 	cat >> "$T/two.dm" <<-'EOF'
 	point 0.5 1 2 0
 	pin 0.2
 	stiffness
 	alpha 1
 	beta 0
-	band 6 3
+	band 7 3
 	row 0 1 0 0 0
 	row 1 1 0 0 0
 	row 2 1 0 0 0
-	row 3 1 0 0
-	row 4 1 0
-	row 5 1
+	row 3 1 0 0 0
+	row 4 1 0 0
+	row 5 1 0
+	row 6 1
 	end
 	EOF
-	grep -v '^dm' "$T/quarter.dm" >> "$T/two.dm"
+	grep -v '^dm' "$S/quarter.dm" >> "$T/two.dm"
 	"$BIN/dmrevolve" "$T/two.dm" > "$T/two.out"
-	{ "$BIN/dmrevolve" "$T/cubic.dm"; "$BIN/dmrevolve" "$T/quarter.dm" | grep -v '^dm'; } > "$T/apart.out"
+	{ "$BIN/dmrevolve" "$S/vase.dm"; "$BIN/dmrevolve" "$S/quarter.dm" | grep -v '^dm'; } > "$T/apart.out"
 	cmp "$T/two.out" "$T/apart.out"
 	[ "$(grep -c '^surface' "$T/two.out")" -eq 2 ]
 	! grep -q '^point\|^pin\|^stiffness' "$T/two.out"
 }
 
 @test "dmrevolve: output is deterministic and -o writes the same bytes" {
-	"$BIN/dmrevolve" -A 1,2,3,0.3,0.4,0.5 -t 200 "$T/cubic.dm" > "$T/a"
-	"$BIN/dmrevolve" -A 1,2,3,0.3,0.4,0.5 -t 200 -o "$T/b" < "$T/cubic.dm"
+	"$BIN/dmrevolve" -A 1,2,3,0.3,0.4,0.5 -t 200 "$S/vase.dm" > "$T/a"
+	"$BIN/dmrevolve" -A 1,2,3,0.3,0.4,0.5 -t 200 -o "$T/b" < "$S/vase.dm"
 	cmp "$T/a" "$T/b"
 }
 
 @test "dmrevolve: bad angles and a zero axis exit 1 with one line, nothing on stdout" {
-	for args in "-t 0" "-t -90" "-t 360.5" "-t 1e-400" "-A 1,1,1,0,0,0"; do
-		run --separate-stderr "$BIN/dmrevolve" $args "$T/cubic.dm"
-		[ "$status" -eq 1 ] || { echo "$args: $status"; false; }
-		[ -z "$output" ]
-		[ "$(printf '%s\n' "$stderr" | wc -l)" -eq 1 ]
-		[[ "$stderr" == "dmrevolve: "* ]]
+	for t in 0 -90 360.5 1e-400; do
+		expect_bad_input "dmrevolve: angle " "outside (0, 360]" "$BIN/dmrevolve" -t "$t" "$S/vase.dm"
 	done
-	run --separate-stderr "$BIN/dmrevolve" -t 400 "$T/cubic.dm"
-	[ "$stderr" = "dmrevolve: angle 400 is outside (0, 360] degrees" ]
-	run --separate-stderr "$BIN/dmrevolve" -A 0,0,0,0,0,0 "$T/cubic.dm"
-	[[ "$stderr" == *"zero length"* ]]
+	expect_bad_input "dmrevolve: angle 400 is outside (0, 360] degrees" "" \
+	    "$BIN/dmrevolve" -t 400 "$S/vase.dm"
+	expect_bad_input "dmrevolve: axis direction has zero length" "" \
+	    "$BIN/dmrevolve" -A 1,1,1,0,0,0 "$S/vase.dm"
 }
 
 @test "dmrevolve: a surface in the input, a bad record: exit 1, FILE:LINE, nothing on stdout" {
-	"$BIN/dmrevolve" "$T/quarter.dm" > "$T/s.dm"
-	run --separate-stderr "$BIN/dmrevolve" "$T/s.dm"
-	[ "$status" -eq 1 ]
-	[ -z "$output" ]
-	[ "$stderr" = "dmrevolve: $T/s.dm:2: a surface cannot be swept: only curves can" ]
+	"$BIN/dmrevolve" "$S/quarter.dm" > "$T/s.dm"
+	expect_bad_input "dmrevolve: $T/s.dm:2: a surface cannot be swept: only curves can" "" \
+	    "$BIN/dmrevolve" "$T/s.dm"
 	printf 'curve\ndegree 1\ncp 0 0 0\ncp 1 x 0\nend\n' > "$T/bad.dm"
-	run --separate-stderr "$BIN/dmrevolve" "$T/bad.dm"
-	[ "$status" -eq 1 ]
-	[ -z "$output" ]
-	[[ "$stderr" == "dmrevolve: $T/bad.dm:4: "* ]]
-	[ "$(printf '%s\n' "$stderr" | wc -l)" -eq 1 ]
+	expect_bad_input "dmrevolve: $T/bad.dm:4: " "" "$BIN/dmrevolve" "$T/bad.dm"
 }
 
 @test "dmrevolve: -o FILE is left alone when the run fails" {
 	echo keep > "$T/out"
-	run "$BIN/dmrevolve" -o "$T/out" -t 0 "$T/cubic.dm"
+	run "$BIN/dmrevolve" -o "$T/out" -t 0 "$S/vase.dm"
 	[ "$status" -eq 1 ]
 	[ "$(cat "$T/out")" = keep ]
 }
 
 @test "dmrevolve: usage errors exit 2, -h exits 0" {
-	run "$BIN/dmrevolve" -a w "$T/cubic.dm"
-	[ "$status" -eq 2 ]
-	run "$BIN/dmrevolve" -a x -a y "$T/cubic.dm"
-	[ "$status" -eq 2 ]
-	run "$BIN/dmrevolve" -A 1,2,3 "$T/cubic.dm"
-	[ "$status" -eq 2 ]
-	run "$BIN/dmrevolve" -t abc "$T/cubic.dm"
-	[ "$status" -eq 2 ]
-	run "$BIN/dmrevolve" -t 1e400 "$T/cubic.dm"
-	[ "$status" -eq 2 ]
-	run "$BIN/dmrevolve" "$T/cubic.dm" "$T/cubic.dm"
-	[ "$status" -eq 2 ]
+	for args in "-a w" "-a x -a y" "-A 1,2,3" "-t abc" "-t 1e400" "-q"; do
+		expect_usage "$BIN/dmrevolve" $args "$S/vase.dm"
+	done
+	expect_usage "$BIN/dmrevolve" "$S/vase.dm" "$S/vase.dm"
 	run "$BIN/dmrevolve" -h
 	[ "$status" -eq 0 ]
 	[[ "$output" == "usage: dmrevolve"* ]]

@@ -14,62 +14,15 @@ setup() {
 	$PY -c 'import ezdxf' 2>/dev/null || skip "ezdxf is not installed (Debian: python3-ezdxf)"
 	CHECK="$PY $BATS_TEST_DIRNAME/dxfcheck.py"
 	T=$BATS_TEST_TMPDIR
-	# non-uniform knots, non-planar
-	cat > "$T/cubic.dm" <<-'EOF'
-	curve vase
-	degree 3
-	knots 0 0 0 0 0.3 0.5 0.5 1 1 1 1
-	cp 1 0 0
-	cp 0 0.5 0
-	cp 2 1 1
-	cp 1.5 2 -1
-	cp 0.5 3 0.2
-	cp 3 4 0.1
-	cp 2 5 0
-	end
-	EOF
-	# uniform knots (clamped, by default), for grids dmeval -n matches
-	cat > "$T/uniform.dm" <<-'EOF'
-	curve wall
-	degree 2
-	cp 1 0 0
-	cp 2 1 0
-	cp 1.5 2 0
-	cp 1 3 0
-	cp 2 4 0
-	end
-	EOF
-	# the rational circle of radius 3, closed and planar
-	cat > "$T/circle.dm" <<-'EOF'
-	curve ring
-	degree 2
-	knots 0 0 0 0.25 0.25 0.5 0.5 0.75 0.75 1 1 1
-	cp 3 0 0 1
-	cp 3 3 0 0.70710678118654757
-	cp 0 3 0 1
-	cp -3 3 0 0.70710678118654757
-	cp -3 0 0 1
-	cp -3 -3 0 0.70710678118654757
-	cp 0 -3 0 1
-	cp 3 -3 0 0.70710678118654757
-	cp 3 0 0 1
-	end
-	EOF
-	# a rational open arc with uneven weights
-	cat > "$T/arc.dm" <<-'EOF'
-	curve
-	degree 3
-	knots 0 0 0 0 0.4 1 1 1 1
-	cp 0 0 0 1
-	cp 1 2 0 2.5
-	cp 3 2 1 0.5
-	cp 4 0 1 1
-	cp 5 1 2 3
-	end
-	EOF
-	"$BIN/dmrevolve" -a y "$T/uniform.dm" > "$T/pot.dm"
-	"$BIN/dmextrude" -d 0,0,2 "$T/arc.dm" > "$T/wall.dm"
-	cat "$T/cubic.dm" "$T/circle.dm" "$T/arc.dm" "$T/pot.dm" "$T/wall.dm" | grep -v '^dm' > "$T/all.dm"
+	# vase: non-planar, uneven knots; ring: a rational circle, closed and
+	# planar; arc: rational, uneven weights; wall: uniform knots
+	S=$BATS_TEST_DIRNAME/../sweep
+	for f in vase ring arc wall; do
+		grep -v '^dm' "$S/$f.dm" > "$T/$f.dm"
+	done
+	"$BIN/dmrevolve" -a y "$T/wall.dm" > "$T/pot.dm"
+	"$BIN/dmextrude" -d 0,0,2 "$T/arc.dm" > "$T/arcwall.dm"
+	cat "$T/vase.dm" "$T/ring.dm" "$T/arc.dm" "$T/pot.dm" "$T/arcwall.dm" | grep -v '^dm' > "$T/all.dm"
 }
 
 # audit FILE: the auditors' verdict must be clean
@@ -116,14 +69,14 @@ compare() {
 
 @test "dxf interop: POLYLINE vertices ezdxf reads are dmeval's points" {
 	for n in 1 6; do
-		"$BIN/dmdxf" -n $n "$T/uniform.dm" > "$T/a.dxf"
+		"$BIN/dmdxf" -n $n "$T/wall.dm" > "$T/a.dxf"
 		$CHECK points "$T/a.dxf" > "$T/v.txt"
-		"$BIN/dmeval" -n $((3 * n + 1)) "$T/uniform.dm" > "$T/e.txt"
+		"$BIN/dmeval" -n $((3 * n + 1)) "$T/wall.dm" > "$T/e.txt"
 		run compare "$T/e.txt" "$T/v.txt" 1e-12
 		[ "$output" = "$((3 * n + 1)) points, 0 differ" ]
 	done
 	run compare "$T/v.txt" "$T/v.txt" 0
-	"$BIN/dmeval" -n 19 "$T/circle.dm" > "$T/e.txt"
+	"$BIN/dmeval" -n 19 "$T/ring.dm" > "$T/e.txt"
 	run compare "$T/e.txt" "$T/v.txt" 1e-12
 	[[ "$output" != *", 0 differ" ]]
 }
@@ -146,7 +99,7 @@ compare() {
 }
 
 @test "dxf interop: SPLINE data ezdxf reads is the curve's: degree, knots, weights, control points, flags" {
-	for f in cubic circle arc; do
+	for f in vase ring arc; do
 		"$BIN/dmdxf" -s "$T/$f.dm" > "$T/a.dxf"
 		$CHECK spline "$T/a.dxf" > "$T/s.txt"
 		run awk '
@@ -163,19 +116,19 @@ compare() {
 		END { if (k != nc) bad = bad " ncp"; if (sw != r) bad = bad " rational"; print (bad == "" ? "same" : bad); print fl }' "$T/$f.dm" "$T/s.txt"
 		[ "${lines[0]}" = same ] || { echo "$f: $output"; false; }
 		case $f in
-		cubic) [ "${lines[1]}" = "flags 0 closed 0 rational 0 planar 0" ] ;;
-		circle) [ "${lines[1]}" = "flags 13 closed 1 rational 1 planar 1" ] ;;
+		vase) [ "${lines[1]}" = "flags 0 closed 0 rational 0 planar 0" ] ;;
+		ring) [ "${lines[1]}" = "flags 13 closed 1 rational 1 planar 1" ] ;;
 		arc) [ "${lines[1]}" = "flags 4 closed 0 rational 1 planar 0" ] ;;
 		esac
 	done
-	"$BIN/dmdxf" -s "$T/circle.dm" > "$T/a.dxf"
+	"$BIN/dmdxf" -s "$T/ring.dm" > "$T/a.dxf"
 	[ "$($CHECK spline "$T/a.dxf" | grep normal)" = "normal 0.0 0.0 1.0" ]
 }
 
 @test "dxf interop: ezdxf's evaluation of each SPLINE agrees with dmeval" {
 	"$BIN/dmdxf" -s "$T/all.dm" > "$T/a.dxf"
 	$CHECK splinepts "$T/a.dxf" 57 > "$T/x.txt"
-	cat "$T/cubic.dm" "$T/circle.dm" "$T/arc.dm" | "$BIN/dmeval" -n 57 > "$T/e.txt"
+	cat "$T/vase.dm" "$T/ring.dm" "$T/arc.dm" | "$BIN/dmeval" -n 57 > "$T/e.txt"
 	run compare "$T/e.txt" "$T/x.txt" 1e-12
 	[ "$output" = "171 points, 0 differ" ]
 }
