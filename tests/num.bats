@@ -1,0 +1,92 @@
+#!/usr/bin/env bats
+# Number text end to end (issue 8): the generated power-of-ten table is
+# what its generator writes; numbers spelt in every form the contract
+# allows are read exactly and printed in the shortest form (expected text
+# worked out by hand from dm(5) and num.h); malformed numbers are errors.
+# The exhaustive checks against printf and strtod are tests/unit/test_num.c.
+
+bats_require_minimum_version 1.5.0
+
+load bats-helpers
+
+setup() {
+	: "${BIN:=$BATS_TEST_DIRNAME/../bin}"
+	T=$BATS_TEST_TMPDIR
+	ROOT=$BATS_TEST_DIRNAME/..
+}
+
+# a degree-1 curve from (A) at t = 0 to (B) at t = 1
+line_curve() {
+	printf 'curve l\ndegree 1\ncp %s\ncp %s\nend\n' "$1" "$2" > "$T/l.dm"
+}
+
+@test "src/numtab.h is what tools/numtab.c generates" {
+	cc -std=c11 -o "$T/numtab" "$ROOT/tools/numtab.c"
+	"$T/numtab" > "$T/numtab.h"
+	cmp "$T/numtab.h" "$ROOT/src/numtab.h"
+}
+
+@test "every spelling of a number reads exactly and prints shortest" {
+	# 0.1 written out exactly; 1 + 2^-53, halfway between 1 and the next
+	# double, rounds to even: 1
+	line_curve "1. .5 +2e0" \
+	    "0.1000000000000000055511151231257827021181583404541015625 3E-0 1.00000000000000011102230246251565404236316680908203125"
+	run "$BIN/dmeval" -t 0 -t 1 "$T/l.dm"
+	[ "$status" -eq 0 ]
+	[ "${lines[0]}" = "1 0.5 2" ]
+	[ "${lines[1]}" = "0.1 3 1" ]
+}
+
+@test "a hair above the halfway point rounds up" {
+	line_curve "1.000000000000000111022302462515654042363166809082031250001 0 0" "0 0 0"
+	run "$BIN/dmeval" -t 0 "$T/l.dm"
+	[ "$status" -eq 0 ]
+	[ "$output" = "1.0000000000000002 0 0" ]
+}
+
+@test "layout: plain from 1e-5 to below 1e17, e notation outside" {
+	line_curve "0.00001 0.000001 12345678901234567" "1e17 2.5e-7 5e-324"
+	run "$BIN/dmeval" -t 0 -t 1 "$T/l.dm"
+	[ "$status" -eq 0 ]
+	[ "${lines[0]}" = "0.00001 1e-06 12345678901234568" ]
+	[ "${lines[1]}" = "1e+17 2.5e-07 5e-324" ]
+}
+
+@test "a number token of 3000 characters reads exactly" {
+	long=$(awk 'BEGIN { s = "1."; for (i = 0; i < 2998; i++) s = s "0"; print s }')
+	[ "${#long}" -eq 3000 ]
+	line_curve "$long 0 0" "0 0 0"
+	run "$BIN/dmeval" -t 0 "$T/l.dm"
+	[ "$status" -eq 0 ]
+	[ "$output" = "1 0 0" ]
+}
+
+@test "bad input: hexadecimal float" {
+	line_curve "0x1p0 0 0" "0 0 0"
+	expect_bad_input "dmeval: $T/l.dm:3: " "number" "$BIN/dmeval" -t 0 "$T/l.dm"
+}
+
+@test "bad input: nan" {
+	line_curve "nan 0 0" "0 0 0"
+	expect_bad_input "dmeval: $T/l.dm:3: " "number" "$BIN/dmeval" -t 0 "$T/l.dm"
+}
+
+@test "bad input: inf" {
+	line_curve "0 0 0" "0 -inf 0"
+	expect_bad_input "dmeval: $T/l.dm:4: " "number" "$BIN/dmeval" -t 0 "$T/l.dm"
+}
+
+@test "bad input: trailing junk" {
+	line_curve "0 0 1.5x" "0 0 0"
+	expect_bad_input "dmeval: $T/l.dm:3: " "number" "$BIN/dmeval" -t 0 "$T/l.dm"
+}
+
+@test "bad input: exponent without digits" {
+	line_curve "0 1e+ 0" "0 0 0"
+	expect_bad_input "dmeval: $T/l.dm:3: " "number" "$BIN/dmeval" -t 0 "$T/l.dm"
+}
+
+@test "bad input: a number that overflows a double" {
+	line_curve "0 0 0" "1.7976931348623159e308 0 0"
+	expect_bad_input "dmeval: $T/l.dm:4: " "range" "$BIN/dmeval" -t 0 "$T/l.dm"
+}
