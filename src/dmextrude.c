@@ -21,12 +21,10 @@ extrude(const struct dm_curve *c, const void *arg, struct dm_surface *s,
 int
 main(int argc, char *argv[])
 {
-	struct dm_doc doc;
-	struct dm_surface *surf;
 	struct dm_err e;
 	const char *outpath = NULL;
 	double d[3];
-	int ch, nsurf, have_d = 0;
+	int ch, have_d = 0;
 
 	cli_init("dmextrude");
 	while ((ch = getopt(argc, argv, "d:o:h")) != -1) {
@@ -55,13 +53,7 @@ main(int argc, char *argv[])
 	if (extrude_check(d, &e) < 0)
 		cli_fail(&e);
 
-	if (dm_read_path(argc ? argv[0] : NULL, &doc, &e) < 0)
+	if (sweep_run(argc ? argv[0] : NULL, outpath, extrude, d, &e) < 0)
 		cli_fail(&e);
-	if (sweep_doc(&doc, extrude, d, &surf, &nsurf, &e) < 0)
-		cli_fail(&e);
-	if (sweep_write(outpath, surf, nsurf, &e) < 0)
-		cli_fail(&e);
-	sweep_free(surf, nsurf);
-	dm_doc_free(&doc);
 	return 0;
 }

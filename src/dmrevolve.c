@@ -37,12 +37,10 @@ int
 main(int argc, char *argv[])
 {
 	struct axis ax = {{0, 0, 0}, {0, 1, 0}, 360};
-	struct dm_doc doc;
-	struct dm_surface *surf;
 	struct dm_err e;
 	const char *outpath = NULL;
 	double v[6];
-	int ch, nsurf, axes = 0;
+	int ch, axes = 0;
 
 	cli_init("dmrevolve");
 	while ((ch = getopt(argc, argv, "a:A:t:o:h")) != -1) {
@@ -85,13 +83,7 @@ main(int argc, char *argv[])
 	if (revolve_check(ax.o, ax.d, ax.degrees, &e) < 0)
 		cli_fail(&e);
 
-	if (dm_read_path(argc ? argv[0] : NULL, &doc, &e) < 0)
+	if (sweep_run(argc ? argv[0] : NULL, outpath, revolve, &ax, &e) < 0)
 		cli_fail(&e);
-	if (sweep_doc(&doc, revolve, &ax, &surf, &nsurf, &e) < 0)
-		cli_fail(&e);
-	if (sweep_write(outpath, surf, nsurf, &e) < 0)
-		cli_fail(&e);
-	sweep_free(surf, nsurf);
-	dm_doc_free(&doc);
 	return 0;
 }

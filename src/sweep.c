@@ -71,16 +71,26 @@ sweep_free(struct dm_surface *s, int n)
 }
 
 int
-sweep_write(const char *path, const struct dm_surface *s, int n,
+sweep_run(const char *in, const char *out, sweep_fn fn, const void *arg,
     struct dm_err *e)
 {
+	struct dm_doc doc;
+	struct dm_surface *s;
 	struct dm_out o;
-	int i;
+	int i, n, rc = -1;
 
-	if (out_open(&o, path, e) < 0)
+	if (dm_read_path(in, &doc, e) < 0)
 		return -1;
-	dm_write_header(&o);
-	for (i = 0; i < n; i++)
-		dm_write_surface(&o, &s[i]);
-	return out_close(&o, 1, e);
+	if (sweep_doc(&doc, fn, arg, &s, &n, e) < 0)
+		goto done;
+	if (out_open(&o, out, e) == 0) {
+		dm_write_header(&o);
+		for (i = 0; i < n; i++)
+			dm_write_surface(&o, &s[i]);
+		rc = out_close(&o, 1, e);
+	}
+	sweep_free(s, n);
+done:
+	dm_doc_free(&doc);
+	return rc;
 }

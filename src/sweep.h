@@ -32,8 +32,12 @@ int sweep_doc(const struct dm_doc *doc, sweep_fn fn, const void *arg,
     struct dm_surface **out, int *nout, struct dm_err *e);
 void sweep_free(struct dm_surface *s, int n);
 
-/* Write "dm 1" and the n surfaces to path (NULL or "-": standard output). */
-int sweep_write(const char *path, const struct dm_surface *s, int n,
+/*
+ * What dmrevolve and dmextrude do: read in (NULL or "-": standard input),
+ * sweep its curves with fn, write "dm 1" and the surfaces to out (NULL or
+ * "-": standard output, else replaced atomically), or nothing on an error.
+ */
+int sweep_run(const char *in, const char *out, sweep_fn fn, const void *arg,
     struct dm_err *e);
 
 #endif
