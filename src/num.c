@@ -285,7 +285,9 @@ num_format(char *buf, double x)
 	bq = (int)(bits >> MANT_BITS) & EXP_INF;
 	c = bits & MANT_MASK;
 	if (bq == EXP_INF) {
-		/* not a number of the format; written as C's %g does */
+		/* not a number of the format: "inf", "-inf", "nan" (num.h) */
+		if (c)
+			p = buf;
 		memcpy(p, c ? "nan" : "inf", 4);
 		return (int)(p - buf) + 3;
 	}
@@ -555,6 +557,7 @@ static int
 parse_slow(const char *s, const struct scan *sc, double *x)
 {
 	char buf[SLOW_DIGITS + 40], *end;
+	double v;
 	size_t i;
 	int n = 0, nint = 1, sticky = 0;
 	long long E = 0;	/* decimal exponent of the first digit copied */
@@ -585,9 +588,10 @@ parse_slow(const char *s, const struct scan *sc, double *x)
 	E += sc->ex - (n - 2);
 	n += snprintf(buf + n, sizeof buf - (size_t)n, "e%lld", E);
 	errno = 0;
-	*x = strtod(buf, &end);
-	if (errno == ERANGE && (*x > DBL_MAX || *x < -DBL_MAX))
+	v = strtod(buf, &end);
+	if (errno == ERANGE && (v > DBL_MAX || v < -DBL_MAX))
 		return NUM_RANGE;
+	*x = v;
 	return NUM_OK;
 }
 

@@ -14,11 +14,18 @@
 
 /*
  * Write the shortest decimal text that reads back to x (x finite) into buf,
- * which has room for NUM_MAXLEN + 1 bytes; return its length.  Layout:
- * "-" for a negative number (and -0), plain decimal when the decimal
- * exponent E of the first digit satisfies -5 <= E < 17 ("0.001", "123.5",
- * "1e+17" is not plain), else d[.ddd]e[+-]XX with at least two exponent
- * digits, as C's %g writes it.
+ * which has room for NUM_MAXLEN + 1 bytes; return its length (the text is
+ * NUL-terminated).  Digits: the fewest significant digits of any decimal
+ * that rounds to x (round-half-even reading, as strtod does); of those of
+ * that length the one closest to x, the even one on a tie.  Layout:
+ * "-" for a negative number (and "-0"); with E the decimal exponent of the
+ * first significant digit, plain decimal when -5 <= E < 17, without
+ * trailing zeros after a point or a point with nothing after it ("0.00001",
+ * "0.001", "123.5", "12345678901234568"), else d[.ddd]e[+-]XX with at least
+ * two exponent digits, as C's %g writes them ("1e-06", "1e+17",
+ * "2.5e-300").  The same text on every platform: integer arithmetic only.
+ * Not in the format but written rather than left undefined: "inf", "-inf",
+ * "nan".
  */
 int num_format(char *buf, double x);
 
@@ -27,9 +34,11 @@ enum { NUM_OK = 0, NUM_SYNTAX = -1, NUM_RANGE = -2 };
 /*
  * Read a number of the format's syntax,
  *     [+-] (digits [. [digits]] | . digits) [(e|E) [+-] digits]
- * from s[0..len) (the whole of it: a token), correctly rounded to nearest.
- * NUM_SYNTAX for anything else, NUM_RANGE when the value overflows a
- * double.  Underflow to a subnormal or to zero is not an error.
+ * from s[0..len) (the whole of it: a token, of any length), correctly
+ * rounded to nearest, ties to even, bit for bit what strtod gives.
+ * NUM_SYNTAX for anything else (hexadecimal floats, nan, inf, spaces,
+ * trailing junk), NUM_RANGE when the value overflows a double.  Underflow
+ * to a subnormal or to zero is not an error.  *x is set only on NUM_OK.
  */
 int num_parse(const char *s, size_t len, double *x);
 

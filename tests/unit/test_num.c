@@ -648,6 +648,11 @@ syntax(void)
 	ok(num_parse("1e309", 5, &x) == NUM_RANGE && num_parse("-1e309", 6, &x) == NUM_RANGE &&
 	    num_parse("1.7976931348623159e308", 22, &x) == NUM_RANGE,
 	    "overflow to infinity gives NUM_RANGE");
+	x = 42;
+	ok(num_parse("1e999", 5, &x) == NUM_RANGE && x == 42 &&
+	    num_parse("1x", 2, &x) == NUM_SYNTAX && x == 42 &&
+	    num_parse("1e3000000000000000000000", 24, &x) == NUM_RANGE && x == 42,
+	    "*x is left alone on an error");
 	ok(num_parse("1e-330", 6, &x) == NUM_OK && x == 0 &&
 	    num_parse("5e-324", 6, &x) == NUM_OK && x == 0x1p-1074,
 	    "underflow to zero or a subnormal is not an error");
@@ -690,6 +695,10 @@ layout(void)
 		}
 	}
 	ok(all, "%zu hand-computed layouts", sizeof cases / sizeof cases[0]);
+	ok(num_format(buf, INFINITY) == 3 && strcmp(buf, "inf") == 0 &&
+	    num_format(buf, -INFINITY) == 4 && strcmp(buf, "-inf") == 0 &&
+	    num_format(buf, -NAN) == 3 && strcmp(buf, "nan") == 0,
+	    "infinities and nan, outside the format, are written inf, -inf, nan");
 }
 
 int
