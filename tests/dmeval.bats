@@ -74,6 +74,15 @@ bad_curve() {
 	"$BIN/dmeval" -u "$T/circle.dm" | awk '{ print $1 - (NR - 1) / 100 }' | max_within '$1' 1e-15
 }
 
+@test "dmeval -n 1 is the start of the domain; -n 2 its two ends" {
+	run --separate-stderr "$BIN/dmeval" -n 1 -u "$T/bezier.dm"
+	[ "$output" = "0 0 0 0" ]
+	run --separate-stderr "$BIN/dmeval" -n 2 -u "$T/bezier.dm"
+	[ "$output" = "$(printf '0 0 0 0\n1 2 0 0')" ]
+	run --separate-stderr "$BIN/dmeval" -n 1,3 "$T/patch.dm"
+	[ "$output" = "$(printf '0 0 0\n0 0.5 0\n0 1 0')" ]
+}
+
 @test "dmeval -n 5 -u: the circle at quarter turns" {
 	run --separate-stderr "$BIN/dmeval" -n 5 -u "$T/circle.dm"
 	[ "$status" -eq 0 ]

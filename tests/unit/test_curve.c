@@ -441,24 +441,28 @@ test_central_differences(void)
 					lo = U[s];
 					hi = U[s + 1];
 					u = lo + (hi - lo) * rnd_in(0.2, 0.8);
-					e = cd_check(&c, u, (hi - lo) * 1e-3, p);
+					/*
+					 * a rational curve's derivatives go on past
+					 * the degree (A4.2 with A^(k) = 0 for k > p)
+					 */
+					e = cd_check(&c, u, (hi - lo) * 1e-3, rational ? p + 2 : p);
 					if (e > worst)
 						worst = e;
 				}
 				curve_free(&c);
 			}
-			ok(worst <= 1, "%s degree %d: C^(k) vs central differences of C^(k-1), k <= p (err/tol %.2g)",
-			    rational ? "rational" : "non-rational", p, worst);
+			ok(worst <= 1, "%s degree %d: C^(k) vs central differences of C^(k-1), k <= %s (err/tol %.2g)",
+			    rational ? "rational" : "non-rational", p, rational ? "p + 2" : "p", worst);
 		}
 	make_circle(&c);
 	worst = 0;
 	for (q = 1; q < 200; q++)
 		if (q % 50 != 0) {
-			double e = cd_check(&c, q / 200.0, 1e-4, 2);
+			double e = cd_check(&c, q / 200.0, 1e-4, 5);
 			if (e > worst)
 				worst = e;
 		}
-	ok(worst <= 1, "circle: C', C'' vs central differences (err/tol %.2g)", worst);
+	ok(worst <= 1, "circle: C' .. C^(5) vs central differences (err/tol %.2g)", worst);
 	curve_free(&c);
 }
 

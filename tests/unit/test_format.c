@@ -599,6 +599,13 @@ test_accepts(void)
 	    "accepted: a surface whose size comes from its knot vectors");
 	if (r == 0)
 		dm_doc_free(&d);
+	/* numbers as strtod reads them: signs, no digits before or after the point, E */
+	r = read_str("curve\ndegree 1\ncp +1 .5 5.\ncp -.5e-3 1E2 0.000\nend\n", &d, &e);
+	ok(r == 0 && d.obj[0].curve.P[0] == 1 && d.obj[0].curve.P[1] == 0.5 && d.obj[0].curve.P[2] == 5 &&
+	    d.obj[0].curve.P[4] == -0.0005 && d.obj[0].curve.P[5] == 100 && d.obj[0].curve.P[6] == 0,
+	    "accepted: numbers +1, .5, 5., -.5e-3, 1E2, 0.000");
+	if (r == 0)
+		dm_doc_free(&d);
 	r = read_str("", &d, &e);
 	ok(r == 0 && d.nobj == 0, "accepted: an empty stream is an empty document");
 	{
