@@ -465,7 +465,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 {
 	int n = c->n, p = c->p, m, i, k, j, cc, iter, rational = c->rational;
 	size_t len = (size_t)n * (size_t)(p + 1);
-	double alpha = o->alpha, beta = o->beta, md, scale;
+	double alpha = o->alpha, beta = o->beta, md, scale, prev;
 	double *Ph0 = NULL, *Ph = NULL, *D = NULL, *f = NULL;
 	double *tgt = NULL, *tt = NULL, *est = NULL, *P = NULL, *wd = NULL;
 	double ders[3 * (DM_MAXDEG + 1)];
@@ -717,7 +717,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 			memcpy(est + (size_t)k * 3 * (DM_MAXDEG + 1), ders,
 			    3 * (size_t)r->con[k].order * sizeof *est);
 		}
-	for (iter = 0;; iter++) {
+	for (iter = 0, prev = HUGE_VAL;; iter++) {
 		int unknown = 0;
 		double change = 0;
 
@@ -776,8 +776,17 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 				ek[j] = ders[j];
 			}
 		}
-		if (change <= 1e-14 * (scale > 0 ? scale : 1))
+		/*
+		 * Converged: the estimates moved by a rounding error, or (the
+		 * penalty system's rounding, about 1e-9 of the curve's size, is
+		 * a floor) they stopped shrinking once below 1e-6 of it.
+		 */
+		if (scale <= 0)
+			scale = 1;
+		if (change <= 1e-14 * scale || (iter > 0 && change <= 1e-6 * scale &&
+		    change > prev / 2))
 			break;
+		prev = change;
 		if (iter + 1 >= MAXITER) {
 			for (k = 0; k < m && r->con[k].order == 0; k++)
 				;
