@@ -761,6 +761,65 @@ test_invert_straight(void)
 	}
 }
 
+/*
+ * Degenerate and large cases: all control points equal (distance to that
+ * point), a doubled control point (P1 = P2, a symmetric cubic whose top
+ * C(1/2) = (1, 3/4) is closest to (1, 2)), a unit square as a
+ * degree 1 closed polyline (corner (1, 1) is closest to (2, 2) at t = 2;
+ * its middle is 0.5 from every side), and the circle scaled by 1e6 about
+ * (3e7, 0): relative distance errors stay at rounding level.
+ */
+static void
+test_invert_degenerate(void)
+{
+	static const double U[] = { 0, 0, 0, 0, 1, 1, 1, 1 };
+	static const double same[] = { 1, 2, 3, 1, 1, 2, 3, 1, 1, 2, 3, 1, 1, 2, 3, 1 };
+	static const double cusp[] = { 0, 0, 0, 1, 1, 1, 0, 1, 1, 1, 0, 1, 2, 0, 0, 1 };
+	static const double SU[] = { 0, 0, 1, 2, 3, 4, 4 };
+	static const double SP[] = { 0, 0, 0, 1, 1, 0, 0, 1, 1, 1, 0, 1, 0, 1, 0, 1, 0, 0, 0, 1 };
+	struct dm_curve c;
+	double x[3] = { 0, 0, 0 }, d, t, worst = 0;
+	int i;
+
+	make_curve(&c, 4, 3, U, same, 0);
+	t = curve_invert(&c, x, &d);
+	ok(t >= 0 && t <= 1 && fabs(d - sqrt(14)) <= 1e-15, "invert: all points equal, distance to that point (t %.3g, d %.17g)",
+	    t, d);
+	curve_free(&c);
+	make_curve(&c, 4, 3, U, cusp, 0);
+	x[0] = 1;
+	x[1] = 2;
+	t = curve_invert(&c, x, &d);
+	ok(fabs(t - 0.5) <= 1e-9 && fabs(d - 1.25) <= 1e-15, "invert: the top of a symmetric cubic with P1 = P2 (t %.17g, d %.17g)",
+	    t, d);
+	curve_free(&c);
+	make_curve(&c, 5, 1, SU, SP, 0);
+	x[0] = x[1] = 2;
+	t = curve_invert(&c, x, &d);
+	ok(t == 2 && fabs(d - sqrt(2)) <= 1e-15, "invert: the corner of a degree 1 square (t %.17g, d %.17g)", t, d);
+	x[0] = x[1] = 0.5;
+	t = curve_invert(&c, x, &d);
+	ok(fabs(d - 0.5) <= 1e-15, "invert: the middle of the square is 0.5 from it (t %.17g, d %.17g)", t, d);
+	curve_free(&c);
+	make_circle(&c);
+	for (i = 0; i < 9; i++) {
+		c.P[4 * i] = 3e7 + 1e6 * c.P[4 * i];
+		c.P[4 * i + 1] *= 1e6;
+	}
+	for (i = 0; i < 1000; i++) {
+		double a = rnd_in(0, 2 * PI), r = 1e6 * rnd_in(0.1, 3);
+
+		x[0] = 3e7 + r * cos(a);
+		x[1] = r * sin(a);
+		x[2] = 0;
+		t = curve_invert(&c, x, &d);
+		if (fabs(d - fabs(r - 1e6)) / 1e6 > worst)
+			worst = fabs(d - fabs(r - 1e6)) / 1e6;
+	}
+	ok(worst <= 1e-13, "invert: circle of radius 1e6 about (3e7, 0): distance |r - R| (worst rel err %.2g)", worst);
+	curve_free(&c);
+}
+
 int
 main(void)
 {
@@ -775,5 +834,6 @@ main(void)
 	test_invert_open();
 	test_invert_random();
 	test_invert_straight();
+	test_invert_degenerate();
 	return tap_done("test_curve");
 }
