@@ -2,6 +2,8 @@
  * basis.c - knot vectors and B-spline basis functions (The NURBS Book,
  * A2.1 FindSpan, A2.2 BasisFuns, A2.3 DersBasisFuns).
  */
+#include <math.h>
+
 #include "basis.h"
 #include "dmlimits.h"
 
@@ -20,6 +22,14 @@ knots_check(int n, int p, const double *U, struct dm_err *e,
 	if (!(U[p] < U[n]))
 		return dm_errf(e, file, line,
 		    "empty domain: knots %d and %d are both %.17g", p, n, U[p]);
+	/*
+	 * A2.2 and A2.3 divide by differences of knots: one that overflows
+	 * (knots from -1e308 to 1e308) makes every basis value nan.
+	 */
+	if (!isfinite(U[m] - U[0]))
+		return dm_errf(e, file, line,
+		    "knots span %.17g to %.17g, a length above the largest double",
+		    U[0], U[m]);
 	for (i = 0; i <= m; i = j) {
 		int mult, interior;
 
