@@ -1,5 +1,6 @@
 #include <errno.h>
 #include <fcntl.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,6 +11,9 @@
 #include "out.h"
 
 #define OUT_BUFSIZE (1 << 16)
+
+/* The file a failed out_close names in its error (see there). */
+static char errname[4096];
 
 /* write(2) all of s, retrying short writes; the first failure sticks. */
 static void
@@ -95,7 +99,15 @@ out_close(struct dm_out *o, int commit, struct dm_err *e)
 		if (!commit || o->failed)
 			unlink(o->tmp);
 	}
-	if (commit && o->failed)
+	/* the error outlives o->path, freed below: it names a copy */
+	if (commit && o->failed) {
+		snprintf(errname, sizeof errname, "%s", name);
+		name = errname;
+	}
+	if (commit && o->failed && o->err_no == EDOM)
+		rc = dm_errf(e, name, 0,
+		    "a computed number is not finite (an overflow?): output stopped there");
+	else if (commit && o->failed)
 		rc = dm_errf(e, name, 0, "write error: %s", strerror(o->err_no));
 	free(o->buf);
 	free(o->tmp);
@@ -135,6 +147,18 @@ out_char(struct dm_out *o, int c)
 void
 out_num(struct dm_out *o, double x)
 {
+	/*
+	 * dm(5) has no nan or inf: a computation that overflowed must not
+	 * pass for output.  The run fails (out_close reports it) and nothing
+	 * more is written.
+	 */
+	if (!isfinite(x)) {
+		if (!o->failed) {
+			o->failed = 1;
+			o->err_no = EDOM;
+		}
+		return;
+	}
 	if (o->cap - o->len < NUM_MAXLEN + 1)
 		out_flush(o);
 	o->len += (size_t)num_format(o->buf + o->len, x);
