@@ -247,3 +247,14 @@ constraint_check() {
 	[ -z "$output" ]
 	constraint_check "$T/out.dm" 1e-7
 }
+
+@test "example 3: the drag pipeline runs and every drag holds on the final curve" {
+	run sh "$D/ex3.sh" "$T/ex3"
+	[ "$status" -eq 0 ]
+	n=$(grep -c '^drag' "$D/ex3-drags")
+	last=$(printf '%s/step-%02d.dm' "$T/ex3" "$n")
+	# two pins and every drag, resolved to points at their parameters
+	[ "$(grep -c '^point' "$last")" -eq $((n + 2)) ]
+	constraint_check "$last" 1e-7
+	[ "$(wc -l < "$T/ex3/ex3.dat")" -eq 400 ]
+}
