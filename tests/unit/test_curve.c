@@ -774,7 +774,7 @@ test_invert_degenerate(void)
 {
 	static const double U[] = { 0, 0, 0, 0, 1, 1, 1, 1 };
 	static const double same[] = { 1, 2, 3, 1, 1, 2, 3, 1, 1, 2, 3, 1, 1, 2, 3, 1 };
-	static const double cusp[] = { 0, 0, 0, 1, 1, 1, 0, 1, 1, 1, 0, 1, 2, 0, 0, 1 };
+	static const double doubled[] = { 0, 0, 0, 1, 1, 1, 0, 1, 1, 1, 0, 1, 2, 0, 0, 1 };
 	static const double SU[] = { 0, 0, 1, 2, 3, 4, 4 };
 	static const double SP[] = { 0, 0, 0, 1, 1, 0, 0, 1, 1, 1, 0, 1, 0, 1, 0, 1, 0, 0, 0, 1 };
 	struct dm_curve c;
@@ -786,7 +786,7 @@ test_invert_degenerate(void)
 	ok(t >= 0 && t <= 1 && fabs(d - sqrt(14)) <= 1e-15, "invert: all points equal, distance to that point (t %.3g, d %.17g)",
 	    t, d);
 	curve_free(&c);
-	make_curve(&c, 4, 3, U, cusp, 0);
+	make_curve(&c, 4, 3, U, doubled, 0);
 	x[0] = 1;
 	x[1] = 2;
 	t = curve_invert(&c, x, &d);

@@ -166,7 +166,7 @@ test_bezier(void)
 	double U[16], V[16], P[4 * 64], Dk[4 * 64], D[3 * NDER];
 	struct dm_surface s;
 	size_t c;
-	int p, q, i, j, k, l, t, x;
+	int p, q, i, j, k, l, t, x, r;
 
 	for (c = 0; c < sizeof deg / sizeof deg[0]; c++) {
 		double worst = 0;
@@ -200,14 +200,14 @@ test_bezier(void)
 
 					/* D^(k,l) P: differences of the net, k in i, l in j */
 					memcpy(Dk, P, sizeof(double) * 4 * (size_t)((p + 1) * (q + 1)));
-					for (int r = 0; r < k; r++)
+					for (r = 0; r < k; r++)
 						for (i = 0; i < p - r; i++)
 							for (j = 0; j <= q; j++)
 								for (x = 0; x < 3; x++)
 									Dk[4 * (i * (q + 1) + j) + x] =
 									    Dk[4 * ((i + 1) * (q + 1) + j) + x] -
 									    Dk[4 * (i * (q + 1) + j) + x];
-					for (int r = 0; r < l; r++)
+					for (r = 0; r < l; r++)
 						for (i = 0; i <= p - k; i++)
 							for (j = 0; j < q - r; j++)
 								for (x = 0; x < 3; x++)
