@@ -7,54 +7,43 @@
 expect_bad_input() {
 	local prefix="$1" word="$2"
 	shift 2
-	run --separate-stderr "$@"
-	if [ "$status" -ne 1 ]; then
-		echo "exit status $status, want 1; stderr: $stderr" >&2
-		return 1
-	fi
-	if [ -n "$output" ]; then
-		echo "standard output not empty: $output" >&2
-		return 1
-	fi
+	run_failing 1 "$@" || return 1
 	if [ "${#stderr_lines[@]}" -ne 1 ]; then
 		echo "want one line on standard error, got ${#stderr_lines[@]}: $stderr" >&2
 		return 1
 	fi
-	case "$stderr" in
-	"$prefix"*) ;;
-	*)
-		echo "stderr '$stderr' does not start with '$prefix'" >&2
-		return 1
-		;;
-	esac
-	case "$stderr" in
-	*"$word"*) ;;
-	*)
-		echo "stderr '$stderr' does not mention '$word'" >&2
-		return 1
-		;;
-	esac
+	stderr_has "$prefix" "$word"
 }
 
 # expect_usage CMD...: exit status 2, nothing on standard output, and a
 # "usage:" line on standard error.
 expect_usage() {
+	run_failing 2 "$@" && stderr_has "" "usage: "
+}
+
+# run_failing STATUS CMD...: run CMD, which must exit with STATUS and
+# write nothing on standard output.
+run_failing() {
+	local want="$1"
+	shift
 	run --separate-stderr "$@"
-	if [ "$status" -ne 2 ]; then
-		echo "exit status $status, want 2; stderr: $stderr" >&2
+	if [ "$status" -ne "$want" ]; then
+		echo "exit status $status, want $want; stderr: $stderr" >&2
 		return 1
 	fi
 	if [ -n "$output" ]; then
 		echo "standard output not empty: $output" >&2
 		return 1
 	fi
-	case "$stderr" in
-	*"usage: "*) ;;
-	*)
-		echo "no usage line on standard error: $stderr" >&2
+}
+
+# stderr_has PREFIX WORD: the last run's standard error starts with PREFIX
+# and contains WORD, both taken literally.
+stderr_has() {
+	if [[ "$stderr" != "$1"* || "$stderr" != *"$2"* ]]; then
+		echo "stderr '$stderr' does not start with '$1' and contain '$2'" >&2
 		return 1
-		;;
-	esac
+	fi
 }
 
 # max_within EXPR TOL: the largest |EXPR| (an awk expression over the
