@@ -164,7 +164,7 @@ sample_surface(const struct dm_surface *s, const struct dxf_opts *opt,
 	if (span_params(s->U, s->nu, s->p, opt->nu, *b->budget, &tu, &nu, e) < 0 ||
 	    span_params(s->V, s->nv, s->q, opt->nv, *b->budget, &tv, &nv, e) < 0)
 		goto done;
-	if (nu * nv > *b->budget) {
+	if (nu > *b->budget / nv) {
 		dm_errf(e, NULL, 0,
 		    "a grid of %ld x %ld points exceeds %ld sampled points: ask for fewer (-n)",
 		    nu, nv, DXF_MAXPOINTS);
