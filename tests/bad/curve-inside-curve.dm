@@ -1,0 +1,3 @@
+curve
+degree 1
+curve

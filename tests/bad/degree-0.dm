@@ -1,0 +1,2 @@
+curve
+degree 0

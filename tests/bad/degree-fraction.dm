@@ -1,0 +1,2 @@
+curve
+degree 2.0

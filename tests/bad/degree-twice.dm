@@ -1,0 +1,3 @@
+curve
+degree 2
+degree 2

@@ -1,0 +1,19 @@
+curve
+degree 2
+knots 0 0 0 0.5 1 1 1
+cp 0 0 0
+cp 1 1 0
+cp 2 0 0
+cp 3 1 0
+end
+point 0 0 0 0
+point 0.1 0 0 0
+point 0.2 0 0 0
+point 0.3 0 0 0
+point 0.4 0 0 0
+point 0.5 0 0 0
+point 0.6 0 0 0
+point 0.7 0 0 0
+point 0.8 0 0 0
+point 0.9 0 0 0
+point 1 0 0 0

@@ -1,0 +1,1 @@
+curvedegree 2

@@ -1,0 +1,5 @@
+curve
+degree 1
+cp - 0 0
+cp 1 0 0
+end

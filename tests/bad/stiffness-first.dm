@@ -1,0 +1,2 @@
+stiffness
+alpha 1

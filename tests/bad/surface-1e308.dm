@@ -1,0 +1,8 @@
+surface
+degree 1 1
+size 2 2
+cp -1e308 0 0
+cp 0 1e308 0
+cp 1e308 0 0
+cp 1 1 1
+end

@@ -1,0 +1,2 @@
+CURVE
+degree 2
