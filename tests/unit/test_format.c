@@ -795,6 +795,44 @@ test_errors_built(void)
 	    "error: a missing file names the file (got %d, %s: %s)", r, e.file ? e.file : "(null)", e.msg);
 }
 
+/* dm_record_check directly: the domain is closed, drag has no parameter. */
+static void
+test_record_check(void)
+{
+	struct dm_doc d;
+	struct dm_err e;
+	struct dm_record r;
+	const struct dm_curve *c;
+
+	if (read_str("curve\ndegree 2\nknots -1 -1 -1 3 3 3\ncp 0 0 0 1\ncp 1 1 0 2\ncp 2 0 0 1\nend\n", &d, &e) != 0) {
+		ok(0, "record check: the curve reads (%s)", e.msg);
+		return;
+	}
+	c = &d.obj[0].curve;
+	memset(&r, 0, sizeof r);
+	r.kind = DM_REC_POINT;
+	r.file = "c.dm";
+	r.line = 12;
+	r.t = -1;
+	ok(dm_record_check(&r, c, &e) == 0, "record check: T at the start of [-1, 3] is inside");
+	r.t = 3;
+	ok(dm_record_check(&r, c, &e) == 0, "record check: T at the end is inside");
+	r.t = 3 + 4 * DBL_EPSILON;
+	memset(&e, 0, sizeof e);
+	ok(dm_record_check(&r, c, &e) == -1 && e.line == 12 && strcmp(e.file, "c.dm") == 0 &&
+	    strstr(e.msg, "outside") != NULL, "record check: T two ulps past the end is outside, at the record's line (%s)",
+	    e.msg);
+	r.kind = DM_REC_DRAG;
+	r.t = 100;
+	ok(dm_record_check(&r, c, &e) == 0, "record check: a drag has no parameter to check");
+	r.kind = DM_REC_POINT;
+	r.t = 1;
+	r.has_w = 1;
+	r.w = 2;
+	ok(dm_record_check(&r, c, &e) == 0, "record check: a weight on a rational curve is fine");
+	dm_doc_free(&d);
+}
+
 /* dm_read_params: dmeval -f's parameter files. */
 static void
 test_params(void)
@@ -846,6 +884,7 @@ main(void)
 	test_accepts();
 	test_errors();
 	test_errors_built();
+	test_record_check();
 	test_params();
 	test_numbers();
 	test_round_trip();
