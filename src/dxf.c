@@ -565,7 +565,9 @@ record(struct w *w, const char *type, unsigned long h, unsigned long owner,
 		g_str(w, 100, subclass);
 	}
 	g_str(w, 2, name);
-	g_int(w, 70, 0);
+	/* standard flags; a BLOCK_RECORD has none in R2000 */
+	if (strcmp(type, "BLOCK_RECORD") != 0)
+		g_int(w, 70, 0);
 }
 
 static void
