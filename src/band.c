@@ -59,13 +59,15 @@ double
 band_norm1(int n, int p, const double *a)
 {
 	double best = 0, s;
-	int i, j;
+	size_t i, k, np = (size_t)n, pp = (size_t)p;
 
-	/* Column j: A(i, j) for j - p <= i <= j + p. */
-	for (j = 0; j < n; j++) {
+	/* Row i: A(i, i..i+p) in its own row, A(i-k, i) in the rows above. */
+	for (i = 0; i < np; i++) {
 		s = 0;
-		for (i = j - p < 0 ? 0 : j - p; i <= j + p && i < n; i++)
-			s += fabs(band_get(n, p, a, i, j));
+		for (k = 0; k <= pp && i + k < np; k++)
+			s += fabs(a[i * (pp + 1) + k]);
+		for (k = 1; k <= pp && k <= i; k++)
+			s += fabs(a[(i - k) * (pp + 1) + k]);
 		if (s > best)
 			best = s;
 	}

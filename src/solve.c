@@ -31,9 +31,9 @@ struct sys {
 	int n, p, m, exact;
 	double *H;		/* K (+ gamma M) + 2 sum c B^T B, upper band */
 	double *U;		/* its Cholesky factor */
-	double *work;		/* 3 n */
-	double *g;		/* n */
-	double *y;		/* n */
+	double *work;		/* exact mode: 2 n */
+	double *g;		/* exact mode: n */
+	double *y;		/* exact mode: n */
 	struct row *row;
 	double *schur;		/* exact: m x m, its Cholesky factor R (upper) */
 	double *lam, *dlam;	/* m */
@@ -571,15 +571,17 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	s.row = calloc((size_t)m + 1, sizeof *s.row);
 	s.H = calloc(len, sizeof *s.H);
 	s.U = malloc(len * sizeof *s.U);
-	s.work = malloc(3 * (size_t)n * sizeof *s.work);
-	s.g = malloc((size_t)n * sizeof *s.g);
-	s.y = malloc((size_t)n * sizeof *s.y);
+	if (o->exact) {
+		s.work = malloc(2 * (size_t)n * sizeof *s.work);
+		s.g = malloc((size_t)n * sizeof *s.g);
+		s.y = malloc((size_t)n * sizeof *s.y);
+	}
 	s.lam = malloc(((size_t)m + 1) * sizeof *s.lam);
 	s.dlam = malloc(((size_t)m + 1) * sizeof *s.dlam);
 	if (o->exact)
 		s.schur = malloc(((size_t)m * m + 1) * sizeof *s.schur);
-	if (!s.row || !s.H || !s.U || !s.work || !s.g || !s.y || !s.lam || !s.dlam ||
-	    (o->exact && !s.schur)) {
+	if (!s.row || !s.H || !s.U || !s.lam || !s.dlam ||
+	    (o->exact && (!s.schur || !s.work || !s.g || !s.y))) {
 		dm_errf(e, c->file, c->line, "out of memory");
 		goto out;
 	}
@@ -621,7 +623,8 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 		    "singular system: the constraints do not determine the curve near control point %d (add constraints there)", i);
 		goto out;
 	}
-	r->cond = band_condest(n, p, s.H, s.U, s.work);
+	/* Ph (3 n at least) is free until the coordinates are solved. */
+	r->cond = band_condest(n, p, s.H, s.U, Ph);
 	if (r->cond > DM_MAXCOND) {
 		cond_error(c, r->cond, e);
 		goto out;

@@ -47,53 +47,91 @@ gauss_legendre(int m, double *x, double *w)
 		x[m / 2] = 0;
 }
 
+/* 1 / (U[hi] - U[lo]), or 0 for an empty support (the function is 0). */
+static double
+inv_gap(const double *U, int hi, int lo)
+{
+	double d = U[hi] - U[lo];
+
+	return d > 0 ? 1 / d : 0;
+}
+
+/*
+ * The derivatives come from the lower-degree functions (NURBS Book eq.
+ * 2.7): N'_{i,p} = p (N_{i,p-1} / (U_{i+p} - U_i) - N_{i+1,p-1} /
+ * (U_{i+p+1} - U_{i+1})), applied once for N' and twice for N''.  With the
+ * knot gaps of a span worked out once, each Gauss point costs the A2.2
+ * recurrences of degrees p - 1 and p - 2, cheaper than A2.3 at degree p.
+ */
 void
 stiffness_add(int n, int p, const double *U, double alpha, double beta,
     double gamma, double *K)
 {
 	double gx[DM_MAXDEG + 1], gw[DM_MAXDEG + 1];
-	double ders[3 * (DM_MAXDEG + 1)];
 	double E[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)];
-	double a, b, h, u, wt, ai, bi, gi, *Krow;
-	const double *N0 = ders, *N1 = ders + (p + 1), *N2 = ders + 2 * (p + 1);
-	int g, s, q, i, j, nd;
+	double c[DM_MAXDEG + 2], d[DM_MAXDEG + 2];
+	double L[DM_MAXDEG + 3], M[DM_MAXDEG + 3], D1[DM_MAXDEG + 3];
+	double N0[DM_MAXDEG + 1], N1[DM_MAXDEG + 1], N2[DM_MAXDEG + 1];
+	double A0[DM_MAXDEG + 1], A1[DM_MAXDEG + 1], A2[DM_MAXDEG + 1];
+	double a, b, h, u, wt, *Krow, *Erow;
+	int g, s, q, i, j, m = p + 1;
+	int bend = beta != 0 && p >= 2, mass = gamma != 0;
 
-	g = gamma != 0 ? p + 1 : p;
+	g = mass ? p + 1 : p;
 	gauss_legendre(g, gx, gw);
-	nd = p < 2 ? p : 2;
+	for (j = 0; j < m; j++)
+		N0[j] = N2[j] = 0;
+	for (j = 0; j < DM_MAXDEG + 3; j++)
+		L[j] = M[j] = D1[j] = 0;
 	for (s = p; s < n; s++) {
 		a = U[s];
 		b = U[s + 1];
 		if (!(b > a))
 			continue;	/* an empty span carries no element */
 		h = (b - a) / 2;
-		/* Element matrix of the p + 1 functions N[s-p..s], upper half. */
-		for (i = 0; i <= p; i++)
-			for (j = i; j <= p; j++)
-				E[i * (p + 1) + j] = 0;
+		/*
+		 * Function j of the span is N_{s-p+j}: its degree p - 1 part
+		 * N_{s-p+j,p-1} has support [U[s-p+j], U[s+j]], its degree
+		 * p - 2 part N_{s-p+j,p-2} [U[s-p+j], U[s+j-1]].
+		 */
+		for (j = 0; j <= p + 1; j++) {
+			c[j] = j >= 1 && j <= p ? inv_gap(U, s + j, s - p + j) : 0;
+			d[j] = bend && j >= 2 && j <= p ? inv_gap(U, s + j - 1, s - p + j) : 0;
+		}
+		for (i = 0; i < m * m; i++)
+			E[i] = 0;
 		for (q = 0; q < g; q++) {
 			u = a + h * (gx[q] + 1);
 			wt = h * gw[q];
-			basis_ders(s, u, p, nd, U, ders);
-			for (i = 0; i <= p; i++) {
-				gi = wt * gamma * N0[i];
-				ai = p >= 1 ? wt * alpha * N1[i] : 0;
-				bi = p >= 2 ? wt * beta * N2[i] : 0;
-				for (j = i; j <= p; j++) {
-					double v = gi * N0[j];
-
-					if (p >= 1)
-						v += ai * N1[j];
-					if (p >= 2)
-						v += bi * N2[j];
-					E[i * (p + 1) + j] += v;
-				}
+			/* L[j] = N_{s-p+j,p-1}, nonzero for j = 1..p. */
+			basis_funs(s, u, p - 1, U, L + 1);
+			for (j = 0; j < m; j++)
+				N1[j] = p * (c[j] * L[j] - c[j + 1] * L[j + 1]);
+			if (bend) {
+				/* M[j] = N_{s-p+j,p-2}, nonzero for j = 2..p. */
+				basis_funs(s, u, p - 2, U, M + 2);
+				for (j = 1; j <= p; j++)
+					D1[j] = (p - 1) * (d[j] * M[j] - d[j + 1] * M[j + 1]);
+				for (j = 0; j < m; j++)
+					N2[j] = p * (c[j] * D1[j] - c[j + 1] * D1[j + 1]);
+			}
+			if (mass)
+				basis_funs(s, u, p, U, N0);
+			for (i = 0; i < m; i++) {
+				A0[i] = wt * gamma * N0[i];
+				A1[i] = wt * alpha * N1[i];
+				A2[i] = wt * beta * N2[i];
+			}
+			for (i = 0; i < m; i++) {
+				Erow = E + i * m;
+				for (j = i; j < m; j++)
+					Erow[j] += A0[i] * N0[j] + A1[i] * N1[j] + A2[i] * N2[j];
 			}
 		}
-		for (i = 0; i <= p; i++) {
-			Krow = K + (size_t)(s - p + i) * (size_t)(p + 1);
-			for (j = i; j <= p; j++)
-				Krow[j - i] += E[i * (p + 1) + j];
+		for (i = 0; i < m; i++) {
+			Krow = K + (size_t)(s - p + i) * (size_t)m;
+			for (j = i; j < m; j++)
+				Krow[j - i] += E[i * m + j];
 		}
 	}
 }
