@@ -61,32 +61,33 @@ line_curve() {
 	[ "$output" = "1 0 0" ]
 }
 
+# bad_number CP1 CP2 LINE WORD: the curve with these control points fails
+# as bad input at LINE, and the message says WORD
+bad_number() {
+	line_curve "$1" "$2"
+	expect_bad_input "dmeval: $T/l.dm:$3: " "$4" "$BIN/dmeval" -t 0 "$T/l.dm"
+}
+
 @test "bad input: hexadecimal float" {
-	line_curve "0x1p0 0 0" "0 0 0"
-	expect_bad_input "dmeval: $T/l.dm:3: " "number" "$BIN/dmeval" -t 0 "$T/l.dm"
+	bad_number "0x1p0 0 0" "0 0 0" 3 number
 }
 
 @test "bad input: nan" {
-	line_curve "nan 0 0" "0 0 0"
-	expect_bad_input "dmeval: $T/l.dm:3: " "number" "$BIN/dmeval" -t 0 "$T/l.dm"
+	bad_number "nan 0 0" "0 0 0" 3 number
 }
 
 @test "bad input: inf" {
-	line_curve "0 0 0" "0 -inf 0"
-	expect_bad_input "dmeval: $T/l.dm:4: " "number" "$BIN/dmeval" -t 0 "$T/l.dm"
+	bad_number "0 0 0" "0 -inf 0" 4 number
 }
 
 @test "bad input: trailing junk" {
-	line_curve "0 0 1.5x" "0 0 0"
-	expect_bad_input "dmeval: $T/l.dm:3: " "number" "$BIN/dmeval" -t 0 "$T/l.dm"
+	bad_number "0 0 1.5x" "0 0 0" 3 number
 }
 
 @test "bad input: exponent without digits" {
-	line_curve "0 1e+ 0" "0 0 0"
-	expect_bad_input "dmeval: $T/l.dm:3: " "number" "$BIN/dmeval" -t 0 "$T/l.dm"
+	bad_number "0 1e+ 0" "0 0 0" 3 number
 }
 
 @test "bad input: a number that overflows a double" {
-	line_curve "0 0 0" "1.7976931348623159e308 0 0"
-	expect_bad_input "dmeval: $T/l.dm:4: " "range" "$BIN/dmeval" -t 0 "$T/l.dm"
+	bad_number "0 0 0" "1.7976931348623159e308 0 0" 4 range
 }

@@ -16,8 +16,8 @@
 #define PASSES	5
 
 static double x[N];
-static char text[N][NUM_MAXLEN + 1], text17[N][32];
-static size_t len[N], len17[N];
+static char text[N][NUM_MAXLEN + 1], text17[N][NUM_MAXLEN + 1];
+static size_t len[N];
 static volatile double sink;
 
 static double
@@ -95,6 +95,9 @@ parse_num(void)
 	sink = s;
 }
 
+/* strtod on strtod_text: the %.17g text or the shortest text */
+static char (*strtod_text)[NUM_MAXLEN + 1];
+
 static void
 parse_strtod(void)
 {
@@ -102,18 +105,7 @@ parse_strtod(void)
 	int i;
 
 	for (i = 0; i < N; i++)
-		s += strtod(text17[i], NULL);
-	sink = s;
-}
-
-static void
-parse_strtod_short(void)
-{
-	double s = 0;
-	int i;
-
-	for (i = 0; i < N; i++)
-		s += strtod(text[i], NULL);
+		s += strtod(strtod_text[i], NULL);
 	sink = s;
 }
 
@@ -125,13 +117,15 @@ run(const char *name)
 
 	for (i = 0; i < N; i++) {
 		len[i] = (size_t)num_format(text[i], x[i]);
-		len17[i] = (size_t)snprintf(text17[i], sizeof text17[i], "%.17g", x[i]);
+		snprintf(text17[i], sizeof text17[i], "%.17g", x[i]);
 	}
 	f = best(fmt_num);
 	fp = best(fmt_printf);
 	p = best(parse_num);
+	strtod_text = text17;
 	ps = best(parse_strtod);
-	pss = best(parse_strtod_short);
+	strtod_text = text;
+	pss = best(parse_strtod);
 	printf("%s:\n", name);
 	printf("  print: num_format %.1f ns, snprintf %%.17g %.1f ns: %.1fx\n", f, fp, fp / f);
 	printf("  read:  num_parse %.1f ns, strtod %.1f ns on %%.17g text (%.1fx), "
