@@ -65,11 +65,28 @@ if have data/ex2; then
 	figure ex2-weight data/ex2 "$tmp/ex2w" -s 640x400 -l curve,polygon,constraints,legend
 fi
 
-# Example 3: a straight line of 18 control points, dragged step by step
-# into a face silhouette; data/ex3 is the line followed by its drags.
-if have data/ex3; then
-	solve data/ex3 "$tmp/ex3"
-	figure ex3 data/ex3 "$tmp/ex3" -s 480x640
+# Example 3: a straight line of 18 control points dragged, one drag at a
+# time, into a face silhouette (data/ex3.sh, the drags in data/ex3-drags).
+# The start and the end with every constraint (the drags become point
+# constraints at the parameters the drags picked, so the squares are the
+# start's points at those parameters); then the start and every second
+# step, curves only.
+if have data/ex3 && have data/ex3.sh; then
+	BIN=$BIN sh data/ex3.sh "$tmp/ex3" > /dev/null ||
+	    { echo "figures: data/ex3.sh failed" >&2; exit 1; }
+	last=$(ls "$tmp"/ex3/step-*.dm | tail -n 1)
+	figure ex3 data/ex3 "$last" -s 360x640
+	for f in "$tmp"/ex3/step-*.dm; do
+		n=$(basename "$f" .dm)
+		n=${n#step-}
+		n=${n#0}
+		[ $((n % 2)) -eq 0 ] || continue
+		[ "$n" -eq 0 ] && name=start || name=drags-$n
+		original "$f" | awk -v name="$name" '$1 == "curve" { $0 = "curve " name } { print }'
+	done > "$tmp/ex3-steps.dm"
+	"$BIN/dmsvg" -s 360x640 -l curve,legend -o "$out/ex3-steps.svg" "$tmp/ex3-steps.dm"
+	echo "figures: $out/ex3-steps.svg"
+	made=$((made + 1))
 fi
 
 # Example 4: the pot.  Its section (a straight cubic NURBS line, x the
