@@ -91,3 +91,22 @@ bad_number() {
 @test "bad input: a number that overflows a double" {
 	bad_number "0 0 0" "1.7976931348623159e308 0 0" 4 range
 }
+
+@test "a stream a tool wrote, read and written again, gives back the same bytes" {
+	awk 'BEGIN { srand(8); print "curve r"; print "degree 3"
+		for (i = 0; i < 300; i++)
+			printf "cp %.17g %.17g %.17g\n", rand() * 10 ^ int(rand() * 40 - 20),
+			    -rand(), rand() * 1e-300 / 1e10
+		print "end" }' > "$T/r.dm"
+	"$BIN/dmstiff" -a 1 -b 0.5 "$T/r.dm" > "$T/a.dm"
+	awk '{ print } /^end$/ { exit }' "$T/a.dm" > "$T/a-curve.dm"
+	"$BIN/dmstiff" -a 1 -b 0.5 "$T/a-curve.dm" > "$T/b.dm"
+	cmp "$T/a.dm" "$T/b.dm"
+	# and the numbers are the ones given: awk reads both as doubles (+ 0:
+	# compare as numbers, not as text)
+	grep '^cp' "$T/r.dm" > "$T/r.cp"
+	grep '^cp' "$T/a-curve.dm" > "$T/a.cp"
+	paste -d ' ' "$T/r.cp" "$T/a.cp" | awk '{
+		n++; if ($2 + 0 != $6 + 0 || $3 + 0 != $7 + 0 || $4 + 0 != $8 + 0) bad++ }
+		END { exit !(n == 300 && bad == 0) }'
+}

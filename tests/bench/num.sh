@@ -29,7 +29,7 @@ awk 'BEGIN { n = 1000; print "curve bench"; print "degree 3";
 # The same job: both print the same doubles (awk compares them as numbers).
 bin/dmeval -n 10000 "$tmp/curve.dm" > "$tmp/a"
 "$tmp/printf_eval" 10000 "$tmp/curve.dm" > "$tmp/b"
-paste -d ' ' "$tmp/a" "$tmp/b" | awk 'NF != 6 || $1 != $4 || $2 != $5 || $3 != $6 {
+paste -d ' ' "$tmp/a" "$tmp/b" | awk 'NF != 6 || $1 + 0 != $4 + 0 || $2 + 0 != $5 + 0 || $3 + 0 != $6 + 0 {
 	print "num.sh: dmeval and printf_eval differ at line " NR; exit 1 }'
 
 # Best of 5 runs of "$@" by CPU time (user + system: what the process
