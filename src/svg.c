@@ -735,7 +735,7 @@ sample_isolines(const struct dm_surface *s, int vary_v, struct sink *k)
 		if (!(U[i] < U[i + 1]))
 			continue;
 		seen++;
-		if (seen % stride != 0 && i + 1 < n)
+		if (seen % stride != 0 && seen != ns)
 			continue;	/* a span joined to the next interval */
 		hi = U[i + 1];
 		for (j = 0; j < sub; j++) {
