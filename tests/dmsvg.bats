@@ -181,6 +181,19 @@ assert min(y for x, y in pts) == 24 and max(y for x, y in pts) == 456
 	$CHECK paths "$T/p.svg" 0,90,600,400,-0.5,-0.5,2.5,1.5,0 surface-1 "$T/iso.pts" 0.01
 }
 
+@test "dmsvg: a surface of 99 spans: iso lines at every 4th knot and the last" {
+	awk 'BEGIN { print "surface strip"; print "degree 1 1"; print "size 100 3"
+		for (i = 0; i < 100; i++) for (j = 0; j < 3; j++) printf "cp %d %d 0\n", i, j
+		print "end" }' > "$T/strip.dm"
+	"$BIN/dmsvg" -s 1000x100 -b -1,-1,100,3 "$T/strip.dm" > "$T/s.svg"
+	# S(u, v) = (99 u, 2 v): x = 0 4 8 ... 96 and 99; 2 v spans cut in 4: y = k/4
+	$CHECK count "$T/s.svg" surface-1 path 35
+	awk 'BEGIN { for (x = 0; x <= 96; x += 4) printf "%d 0 0\n%d 2 0\n\n", x, x
+		print "99 0 0\n99 2 0\n"
+		for (k = 0; k <= 8; k++) printf "0 %.17g 0\n99 %.17g 0\n\n", k / 4, k / 4 }' > "$T/iso.pts"
+	$CHECK paths "$T/s.svg" 0,90,1000,100,-1,-1,100,3,0 surface-1 "$T/iso.pts" 0.01
+}
+
 @test "dmsvg: a surface of revolution: iso lines at the knots and between, on dmeval's surface" {
 	[ -x "$BIN/dmrevolve" ] || skip "no dmrevolve"
 	"$BIN/dmrevolve" -a y "$T/before.dm" > "$T/rev.dm"
