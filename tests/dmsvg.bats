@@ -9,7 +9,9 @@ load bats-helpers
 
 setup() {
 	: "${BIN:=$BATS_TEST_DIRNAME/../bin}"
+	# the checks read the SVG with Python's standard library (Debian: python3)
 	if [ -x /usr/bin/python3 ]; then PY=/usr/bin/python3; else PY=python3; fi
+	command -v "$PY" >/dev/null || skip "python3 is not installed (Debian: python3)"
 	CHECK="$PY $BATS_TEST_DIRNAME/svg/check.py"
 	T=$BATS_TEST_TMPDIR
 	F=$BATS_TEST_DIRNAME/svg

@@ -9,7 +9,9 @@ bats_require_minimum_version 1.5.0
 setup() {
 	command -v rsvg-convert >/dev/null || skip "rsvg-convert is not installed (Debian: librsvg2-bin)"
 	: "${BIN:=$BATS_TEST_DIRNAME/../../bin}"
+	# the checks read the SVG with Python's standard library (Debian: python3)
 	if [ -x /usr/bin/python3 ]; then PY=/usr/bin/python3; else PY=python3; fi
+	command -v "$PY" >/dev/null || skip "python3 is not installed (Debian: python3)"
 	PNG="$PY $BATS_TEST_DIRNAME/pngcheck.py"
 	T=$BATS_TEST_TMPDIR
 	cp "$BATS_TEST_DIRNAME/../svg/circle.dm" "$T/"
