@@ -178,6 +178,20 @@ EOF"
 	[ "$output" = "24 1 1" ]
 }
 
+@test "dmdxf: SPLINE in an oblique plane: flag 8 and the plane's unit normal" {
+	# control points on the plane x + 2y - 2z = 3
+	printf 'curve\ndegree 3\ncp 3 0 0\ncp 1 1 0\ncp 1 2 1\ncp 0 0.5 -1\ncp 5 0 1\nend\n' > "$T/tilt.dm"
+	"$BIN/dmdxf" -s "$T/tilt.dm" > "$T/a.dxf"
+	pairs "$T/a.dxf" > "$T/p.txt"
+	run awk -F '\t' '$2 == "SPLINE" { s = 1 } s && $1 == 70 { f = $2 } s && $1 == 210 { x = $2 } s && $1 == 220 { y = $2 } s && $1 == 230 { z = $2 }
+	    END { e = (x - 1/3)^2 + (y - 2/3)^2 + (z + 2/3)^2; print f, e < 1e-30 }' "$T/p.txt"
+	[ "$output" = "8 1" ]
+	# off the plane by 1e-6: no longer planar
+	sed 's/^cp 5 0 1$/cp 5 0 1.000001/' "$T/tilt.dm" > "$T/off.dm"
+	"$BIN/dmdxf" -s "$T/off.dm" | pairs /dev/stdin | awk -F '\t' '$2 == "SPLINE" { s = 1 } s && $1 == 70 { print $2; exit }' > "$T/f.txt"
+	[ "$(cat "$T/f.txt")" = 0 ]
+}
+
 @test "dmdxf: -s handles are unique, below \$HANDSEED, and every owner exists" {
 	cat "$T/cubic.dm" "$S/ring.dm" "$T/surf.dm" | grep -v '^dm' > "$T/all.dm"
 	for f in "" -f; do
