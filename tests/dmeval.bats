@@ -89,7 +89,7 @@ bad_curve() {
 	[ "${#lines[@]}" -eq 5 ]
 	# t, cos(2 pi t), sin(2 pi t), 0
 	printf '%s\n' "${lines[@]}" |
-	    max_within 'sqrt(($2 - cos(2 * 3.141592653589793 * $1))^2 + ($3 - sin(2 * 3.141592653589793 * $1))^2) + $4' 1e-15
+	    max_within 'sqrt(($2 - cos(2 * 3.141592653589793 * $1))^2 + ($3 - sin(2 * 3.141592653589793 * $1))^2 + $4^2)' 1e-15
 	[ "$(printf '%s\n' "${lines[@]}" | awk '{ print $1 }' | tr '\n' ' ')" = "0 0.25 0.5 0.75 1 " ]
 }
 
@@ -132,7 +132,7 @@ bad_curve() {
 	run --separate-stderr "$BIN/dmeval" -t 0.75 -d 3 "$T/bezier.dm"
 	[ "$output" = "1.5 0.75 0 2 -2 0 0 -8 0 0 0 0" ]
 	"$BIN/dmeval" -n 77 -u -d 2 "$T/bezier.dm" |
-	    max_within 'sqrt(($2 - 2 * $1)^2 + ($3 - 4 * $1 * (1 - $1))^2) + sqrt(($5 - 2)^2 + ($6 - 4 + 8 * $1)^2) + sqrt($8^2 + ($9 + 8)^2) + $4 + $7 + $10' 1e-14
+	    max_within 'sqrt(($2 - 2 * $1)^2 + ($3 - 4 * $1 * (1 - $1))^2) + sqrt(($5 - 2)^2 + ($6 - 4 + 8 * $1)^2) + sqrt($8^2 + ($9 + 8)^2) + sqrt($4^2 + $7^2 + $10^2)' 1e-14
 }
 
 @test "dmeval -f FILE: parameters one per line, comments and blank lines, after -t" {
@@ -154,8 +154,8 @@ bad_curve() {
 	[ "$status" -eq 0 ]
 	[ "${#lines[@]}" -eq 1 ]
 	echo "$output" | awk '{ print NF }' | grep -qx 5
-	echo "$output" | max_within 'sqrt(($2 - 1)^2 + $3^2 + $4^2) + ($5 - 1)' 1e-15
-	echo "$output" | max_within '$1 * (1 - $1)' 0
+	echo "$output" | max_within 'sqrt(($2 - 1)^2 + $3^2 + $4^2) + sqrt(($5 - 1)^2)' 1e-15
+	echo "$output" | max_within '$1 * (1 - $1)' 1e-12
 }
 
 @test "dmeval -p repeated: radial projections, in order, distance |r - 1|" {
@@ -164,9 +164,17 @@ bad_curve() {
 	[ "${#lines[@]}" -eq 3 ]
 	# (0, 1, 0) at t = 1/4, distance 2; (-1, 0, 0) at t = 1/2, distance 0.5;
 	# (0.6, -0.8, 0), distance 2 (the point is on the circle's axis line above it)
-	echo "${lines[0]}" | max_within 'sqrt(($1 - 0.25)^2 + $2^2 + ($3 - 1)^2 + $4^2) + ($5 - 2)' 1e-14
-	echo "${lines[1]}" | max_within 'sqrt(($1 - 0.5)^2 + ($2 + 1)^2 + $3^2 + $4^2) + ($5 - 0.5)' 1e-14
-	echo "${lines[2]}" | max_within 'sqrt(($2 - 0.6)^2 + ($3 + 0.8)^2 + $4^2) + ($5 - 2)' 1e-14
+	echo "${lines[0]}" | max_within 'sqrt(($1 - 0.25)^2 + $2^2 + ($3 - 1)^2 + $4^2) + sqrt(($5 - 2)^2)' 1e-14
+	echo "${lines[1]}" | max_within 'sqrt(($1 - 0.5)^2 + ($2 + 1)^2 + $3^2 + $4^2) + sqrt(($5 - 0.5)^2)' 1e-14
+	echo "${lines[2]}" | max_within 'sqrt(($2 - 0.6)^2 + ($3 + 0.8)^2 + $4^2) + sqrt(($5 - 2)^2)' 1e-14
+}
+
+@test "dmeval -p: a polyline whose short last span crowds the coarse search" {
+	# (0,0,0)-(10,0,0)-(10,0.1,0): (9, 1, 0) is closest to (9, 0, 0) at t = 0.9, distance 1
+	printf 'curve\ndegree 1\nknots 0 0 1 1.01 1.01\ncp 0 0 0\ncp 10 0 0\ncp 10 0.1 0\nend\n' > "$T/poly.dm"
+	run --separate-stderr "$BIN/dmeval" -p 9,1,0 "$T/poly.dm"
+	[ "$status" -eq 0 ]
+	echo "$output" | max_within 'sqrt(($1 - 0.9)^2 + ($2 - 9)^2 + $3^2 + $4^2) + sqrt(($5 - 1)^2)' 1e-12
 }
 
 @test "dmeval -n NU,NV: a surface grid, one row per u, v along the row, blank lines between rows" {

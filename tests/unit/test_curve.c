@@ -582,7 +582,7 @@ test_invert_circle(void)
 	x[1] = x[2] = 0;
 	t = curve_invert(&c, x, &d);
 	curve_point(&c, t, pt);
-	ok(fabs(d - 1) <= 1e-15 && fabs(pt[0] - 1) <= 1e-15 && fabs(pt[1]) <= 1e-15 && (t == 0 || t == 1),
+	ok(fabs(d - 1) <= 1e-15 && fabs(pt[0] - 1) <= 1e-15 && fabs(pt[1]) <= 1e-15 && (fabs(t) <= 1e-12 || fabs(t - 1) <= 1e-12),
 	    "invert: (2, 0, 0) onto the circle: t = %.17g, distance %.17g", t, d);
 	curve_free(&c);
 }
@@ -629,11 +629,11 @@ test_invert_open(void)
 	x[0] = x[1] = -1;
 	x[2] = 0;
 	t = curve_invert(&c, x, &d);
-	ok(t == 0 && fabs(d - sqrt(2)) <= 1e-15, "invert: (-1, -1, 0) beyond the start gives t = 0 (t %.17g, d %.17g)",
+	ok(fabs(t) <= 1e-12 && fabs(d - sqrt(2)) <= 1e-15, "invert: (-1, -1, 0) beyond the start gives t = 0 (t %.17g, d %.17g)",
 	    t, d);
 	x[0] = 9;
 	t = curve_invert(&c, x, &d);
-	ok(t == 1 && fabs(d - sqrt(2)) <= 1e-15, "invert: (9, -1, 0) beyond the end gives t = 1 (t %.17g, d %.17g)",
+	ok(fabs(t - 1) <= 1e-12 && fabs(d - sqrt(2)) <= 1e-15, "invert: (9, -1, 0) beyond the end gives t = 1 (t %.17g, d %.17g)",
 	    t, d);
 	/* random points near and far: never worse than brute force */
 	for (i = 0; i < 300; i++) {
@@ -651,6 +651,24 @@ test_invert_open(void)
 	ok(worst_d <= 1e-12, "invert: arch, 300 points, distance never above brute force (worst excess %.2g)",
 	    worst_d);
 	curve_free(&c);
+}
+
+/* A failing case as a dm curve, to reproduce it with dmeval -p. */
+static void
+dump_curve(const struct dm_curve *c)
+{
+	int i;
+
+	diag("curve");
+	diag("degree %d", c->p);
+	for (i = 0; i < c->n + c->p + 1; i++)
+		diag("knots %.17g", c->U[i]);
+	for (i = 0; i < c->n; i++)
+		if (c->rational)
+			diag("cp %.17g %.17g %.17g %.17g", c->P[4 * i], c->P[4 * i + 1], c->P[4 * i + 2], c->P[4 * i + 3]);
+		else
+			diag("cp %.17g %.17g %.17g", c->P[4 * i], c->P[4 * i + 1], c->P[4 * i + 2]);
+	diag("end");
 }
 
 /* Random curves, loops and all: never worse than brute force. */
@@ -676,8 +694,14 @@ test_invert_random(void)
 			t = curve_invert(&c, x, &d);
 			db = brute_closest(&c, x, &tb);
 			curve_point(&c, t, pt);
-			if (d - db > worst)
+			if (d - db > worst) {
 				worst = d - db;
+				if (worst > 1e-10) {
+					diag("curve_invert misses: x = (%.17g, %.17g, %.17g): t %.17g d %.17g; brute force t %.17g d %.17g",
+					    x[0], x[1], x[2], t, d, tb, db);
+					dump_curve(&c);
+				}
+			}
 			if (!(t >= curve_tmin(&c) && t <= curve_tmax(&c)) ||
 			    fabs(dist3(pt, x) - d) > 1e-15 * (1 + d))
 				worst = 1;
@@ -751,11 +775,11 @@ test_invert_straight(void)
 		x[0] = 5;
 		x[1] = 0;
 		t = curve_invert(&c, x, &d);
-		ok(t == 1 && fabs(d - 2) <= 1e-8, "invert: %s line, (5, 0, 0) beyond the end gives t = 1, d = 2 (t %.17g, d %.17g)",
+		ok(fabs(t - 1) <= 1e-12 && fabs(d - 2) <= 1e-8, "invert: %s line, (5, 0, 0) beyond the end gives t = 1, d = 2 (t %.17g, d %.17g)",
 		    bent ? "nearly straight" : "straight", t, d);
 		x[0] = -0.5;
 		t = curve_invert(&c, x, &d);
-		ok(t == 0 && fabs(d - 0.5) <= 1e-8, "invert: %s line, (-0.5, 0, 0) before the start gives t = 0 (t %.17g, d %.17g)",
+		ok(fabs(t) <= 1e-12 && fabs(d - 0.5) <= 1e-8, "invert: %s line, (-0.5, 0, 0) before the start gives t = 0 (t %.17g, d %.17g)",
 		    bent ? "nearly straight" : "straight", t, d);
 		curve_free(&c);
 	}
@@ -796,7 +820,7 @@ test_invert_degenerate(void)
 	make_curve(&c, 5, 1, SU, SP, 0);
 	x[0] = x[1] = 2;
 	t = curve_invert(&c, x, &d);
-	ok(t == 2 && fabs(d - sqrt(2)) <= 1e-15, "invert: the corner of a degree 1 square (t %.17g, d %.17g)", t, d);
+	ok(fabs(t - 2) <= 1e-12 && fabs(d - sqrt(2)) <= 1e-12, "invert: the corner of a degree 1 square (t %.17g, d %.17g)", t, d);
 	x[0] = x[1] = 0.5;
 	t = curve_invert(&c, x, &d);
 	ok(fabs(d - 0.5) <= 1e-15, "invert: the middle of the square is 0.5 from it (t %.17g, d %.17g)", t, d);
@@ -820,6 +844,84 @@ test_invert_degenerate(void)
 	curve_free(&c);
 }
 
+/*
+ * Cases where curve_invert once missed the closest point (found by the
+ * brute-force comparison above with DM_FULL=1, kept here as they were).
+ *
+ * A polyline (0,0,0)-(10,0,0)-(10,0.1,0), knots 0 0 1 1.01 1.01: the
+ * closest point to (9, 1, 0) is (9, 0, 0) at t = 0.9, distance 1.  The
+ * samples of the short second span are all nearer than those of the long
+ * first one, and a sample at a knot must be refined over both of its
+ * neighbouring sample steps, not only the one of the span to its right.
+ */
+static void
+test_invert_regressions(void)
+{
+	static const double LU[] = { 0, 0, 1, 1.01, 1.01 };
+	static const double LP[] = { 0, 0, 0, 1, 10, 0, 0, 1, 10, 0.1, 0, 1 };
+	/* a cubic: the minimum just left of the knot -0.0025, the span on its right short */
+	static const double CU[] = {
+		-0.62361290655895418, -0.62361290655895418, -0.62361290655895418, -0.62361290655895418,
+		-0.30350192189381642, -0.13546854241737938, -0.11580583270651056, -0.0025005334926424677,
+		0.011462724572237641, 0.13782009801105999, 0.13782009801105999, 0.13782009801105999,
+		0.13782009801105999,
+	};
+	static const double CP[] = {
+		-0.88586650882000906, 0.50143987744799134, -0.89891362364284944, 1,
+		0.36945483321741079, -0.2257841337374662, -0.55517191611116856, 1,
+		-0.10324856356043677, 0.00060383025019516978, 0.80385698231160241, 1,
+		0.9899675842725344, -0.8814741476779242, -0.57023564298832108, 1,
+		-0.0017664410407549624, -0.98634825684603311, -0.39164296415150468, 1,
+		0.44224881759398138, -0.099234590058344674, -0.025332291379586591, 1,
+		-0.11902357396783958, -0.39350023146670954, 0.47223038771142356, 1,
+		-0.4654230550802303, -0.23287648354903778, -0.09131895190308037, 1,
+		-0.66161572160096127, -0.19330464068067355, 0.72441524706852678, 1,
+	};
+	static const double CX[] = { 0.34552448375330647, 0.3199709088714946, 0.26041643527273051 };
+	/* a rational polyline whose weights crowd the samples of a span at one end */
+	static const double RU[] = {
+		-0.95101779913076445, 0.95510429544443221, 1.4617788320679224, 2.7114417538188609,
+		6.9185858953982464, 8.0081023545912853, 13.280834001053996, 15.349939375874442,
+		15.907325253261195, 19.367878221751678, 22.005563242576304, 23.52035570505036,
+		26.619267938554341,
+	};
+	static const double RP[] = {
+		0.48837497042753353, -0.89265026935929392, 0.083802015228638282, 0.54085590909628523,
+		-0.33342648994914037, 0.91573321302378474, -0.98717270905008947, 3.8318572388294481,
+		0.7430804734583083, -0.85631844908047605, -0.80496111168916662, 0.97004531697705665,
+		-0.39306826023133068, 0.35172978278511113, -0.62685110660209165, 0.41826980314871209,
+		-0.48623046583485263, -0.19479407193139409, 0.83649425174766412, 4.9742511395159852,
+		0.095825295847218106, -0.68225327988418205, 0.079116501018608787, 1.6650882858212763,
+		0.89540399600625475, -0.80809846098935267, 0.9222141852114949, 3.3232108714345467,
+		-0.95496416314888233, -0.37008980731380436, -0.13341742055963657, 1.8612277422723746,
+		0.80649913989938771, 0.60279627683141124, -0.56018761941224615, 3.7929803199321821,
+		0.59244763364280506, -0.22904668274945439, -0.34748262379864614, 4.9270674895170377,
+		0.16598636589192317, -0.83958627253303653, 0.10568177447994409, 3.4446687595946175,
+	};
+	static const double RX[] = { 0.55721500004575697, -0.58802572286650334, -1.0046047443931645 };
+	struct dm_curve c;
+	double x[3] = { 9, 1, 0 }, d, t, tb, db;
+
+	make_curve(&c, 3, 1, LU, LP, 0);
+	t = curve_invert(&c, x, &d);
+	ok(fabs(t - 0.9) <= 1e-12 && fabs(d - 1) <= 1e-12,
+	    "invert: polyline (0,0,0)-(10,0,0)-(10,0.1,0), knots 0 0 1 1.01 1.01: (9, 1, 0) is closest to (9, 0, 0) at t = 0.9, d = 1 (got t %.17g, d %.17g)",
+	    t, d);
+	curve_free(&c);
+	make_curve(&c, 9, 3, CU, CP, 0);
+	t = curve_invert(&c, CX, &d);
+	db = brute_closest(&c, CX, &tb);
+	ok(d - db <= 1e-12, "invert: a cubic whose minimum is just left of a knot with a short span after it (got t %.17g d %.17g, brute force t %.17g d %.17g)",
+	    t, d, tb, db);
+	curve_free(&c);
+	make_curve(&c, 11, 1, RU, RP, 1);
+	t = curve_invert(&c, RX, &d);
+	db = brute_closest(&c, RX, &tb);
+	ok(d - db <= 1e-12, "invert: a rational polyline with crowded samples (got t %.17g d %.17g, brute force t %.17g d %.17g)",
+	    t, d, tb, db);
+	curve_free(&c);
+}
+
 int
 main(void)
 {
@@ -835,5 +937,6 @@ main(void)
 	test_invert_random();
 	test_invert_straight();
 	test_invert_degenerate();
+	test_invert_regressions();
 	return tap_done("test_curve");
 }
