@@ -9,8 +9,6 @@
 #ifndef DM_REFBASIS_H
 #define DM_REFBASIS_H
 
-#include <string.h>
-
 #include "dmlimits.h"
 #include "tap.h"
 
@@ -58,9 +56,15 @@ ref_ders(int n, int p, int kmax, double u, const double *U, double *out)
 	static double D[DM_MAXDEG + 1][DM_MAXDEG + 1][REF_MAXKNOTS];
 	int m = n + p, s = ref_span(n, p, u, U), i, j, k;
 
-	memset(D, 0, sizeof D);
-	for (i = 0; i < m; i++)
+	/*
+	 * Every entry read below is written first, but for the derivatives
+	 * of the degree 0 functions, which are zero.
+	 */
+	for (i = 0; i < m; i++) {
 		D[0][0][i] = i == s;
+		for (k = 1; k <= kmax; k++)
+			D[k][0][i] = 0;
+	}
 	for (j = 1; j <= p; j++)
 		for (i = 0; i + j < m; i++)
 			D[0][j][i] = ref_quot(u - U[i], U[i + j] - U[i]) * D[0][j - 1][i] +

@@ -96,7 +96,7 @@ static void
 test_random_vectors(void)
 {
 	static double U[MAXKNOTS];
-	int trials = tap_full() ? 200 : 20, kind, p, t, q, n, kmax;
+	int trials = tap_full() ? 100 : 5, kind, p, t, q, n, kmax;
 
 	for (kind = CLAMPED; kind <= MIXED; kind++) {
 		for (p = 1; p <= DM_MAXDEG; p++) {

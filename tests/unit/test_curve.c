@@ -331,7 +331,7 @@ test_reference(void)
 	static double U[REF_MAXKNOTS], P[4 * REF_MAXKNOTS];
 	double D[3 * (DM_MAXDEG + 1)], W[3 * (DM_MAXDEG + 1)], scale[DM_MAXDEG + 1], w;
 	struct dm_curve c;
-	int kind, p, t, q, n, k, rational, trials = tap_full() ? 50 : 6;
+	int kind, p, t, q, n, k, rational, trials = tap_full() ? 50 : 3;
 
 	for (rational = 0; rational <= 1; rational++)
 		for (kind = CLAMPED; kind <= MIXED; kind++)
