@@ -201,10 +201,15 @@ main(int argc, char *argv[])
 	now(t1);
 
 	/*
-	 * Each curve gets its own records, then the loose records of the
-	 * input (those before any curve), then those of the -c files.
+	 * In a stream a record applies to the curve before it (dm(5)): one
+	 * before any curve has none.  Records for every curve come with -c.
 	 */
-	nl += (size_t)doc.nloose;
+	if (doc.nloose > 0) {
+		dm_errf(&e, doc.loose[0].file, doc.loose[0].line,
+		    "record before any curve: in a stream a record applies to the curve before it (records for every curve go in a -c file)");
+		cli_fail(&e);
+	}
+	/* Each curve gets its own records, then those of the -c files. */
 	rep = calloc((size_t)doc.nobj + 1, sizeof *rep);
 	if (rep == NULL) {
 		fprintf(stderr, "dmsolve: out of memory\n");
@@ -223,11 +228,6 @@ main(int argc, char *argv[])
 		}
 		for (k = 0; k < o->nrec; k++)
 			list[nr++] = &o->rec[k];
-		for (k = 0; k < doc.nloose; k++) {
-			if (dm_record_check(&doc.loose[k], &o->curve, &e) < 0)
-				cli_fail(&e);
-			list[nr++] = &doc.loose[k];
-		}
 		for (j = 0; j < nc; j++)
 			for (k = 0; k < cdoc[j].nloose; k++) {
 				if (dm_record_check(&cdoc[j].loose[k], &o->curve, &e) < 0)

@@ -2,6 +2,7 @@
  * dmstiff - the stiffness matrix K_ij = int alpha N_i'N_j' + beta N_i''N_j''
  * of each curve, as a stiffness block, a dense matrix, or an energy.
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -69,6 +70,12 @@ main(int argc, char *argv[])
 	if (dm_read_path(argc == 1 ? argv[0] : "-", &doc, &e) < 0)
 		cli_fail(&e);
 
+	/* In a stream a record applies to the curve before it (dm(5)). */
+	if (doc.nloose > 0) {
+		dm_errf(&e, doc.loose[0].file, doc.loose[0].line,
+		    "record before any curve: in a stream a record applies to the curve before it");
+		cli_fail(&e);
+	}
 	/* Compute every block first: nothing is written when a curve fails. */
 	ks = calloc((size_t)doc.nobj + 1, sizeof *ks);
 	if (ks == NULL) {
@@ -97,16 +104,19 @@ main(int argc, char *argv[])
 			cli_fail(&e);
 		}
 		stiffness_add(c->n, c->p, c->U, alpha, beta, 0, ks[i].K);
+		for (j = 0; (size_t)j < len && isfinite(ks[i].K[j]); j++)
+			;
+		if ((size_t)j < len) {
+			dm_errf(&e, c->file, c->line,
+			    "the stiffness matrix overflows a double (stiffness too large or knot spans too short)");
+			cli_fail(&e);
+		}
 	}
 
 	if (out_open(&out, outpath, &e) < 0)
 		cli_fail(&e);
-	if (!dense && !energy) {
+	if (!dense && !energy)
 		dm_write_header(&out);
-		/* Records before any curve (a constraint file) pass on. */
-		for (i = 0; i < doc.nloose; i++)
-			dm_write_record(&out, &doc.loose[i]);
-	}
 	for (i = 0; i < doc.nobj; i++) {
 		const struct dm_object *o = &doc.obj[i];
 		const struct dm_curve *c = &o->curve;

@@ -591,6 +591,13 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 		stiffness_add(n, p, c->U, alpha, beta, 0, s.H);
 	if (o->rest && o->gamma > 0)
 		stiffness_add(n, p, c->U, 0, 0, o->gamma, s.H);
+	for (i = 0; i < (int)len && isfinite(s.H[i]); i++)
+		;
+	if (i < (int)len) {
+		dm_errf(e, c->file, c->line,
+		    "the stiffness matrix overflows a double (stiffness too large or knot spans too short)");
+		goto out;
+	}
 	md = 0;
 	for (i = 0; i < n; i++)
 		md += s.H[(size_t)i * (p + 1)];
@@ -798,6 +805,27 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 			    MAXITER, r->con[k].t);
 			goto out;
 		}
+	}
+
+	/* A solution beyond a double: say which target asked for it. */
+	for (i = 0; i < nh * n && isfinite(Ph[i]); i++)
+		;
+	if (i < nh * n || !isfinite(md)) {
+		const struct dm_record *big = NULL;
+		double bx = -1;
+
+		for (k = 0; k < m; k++)
+			for (cc = 0; cc < 3; cc++)
+				if (fabs(r->con[k].x[cc]) > bx) {
+					bx = fabs(r->con[k].x[cc]);
+					big = r->con[k].rec;
+				}
+		if (big != NULL)
+			dm_errf(e, big->file, big->line,
+			    "the solution overflows a double: this constraint's target is too far out");
+		else
+			dm_errf(e, c->file, c->line, "the solution overflows a double");
+		goto out;
 	}
 
 	/* Nothing can fail from here on: the result goes into c. */

@@ -313,5 +313,6 @@ every_case() {
 	bounded /dev/null "$T/out" "$T/err" "$BIN/dmsolve" -o "$T/k" tests/bad/drag-to-1e300.dm
 	[ "$st" -eq 1 ]
 	[ "$(cat "$T/k")" = keep ]
-	grep -q "^dmsolve: $T/k: a computed number is not finite" "$T/err"
+	# dmsolve catches the overflow itself and names the drag
+	grep -q "^dmsolve: tests/bad/drag-to-1e300.dm:9: the solution overflows" "$T/err"
 }
