@@ -12,7 +12,8 @@
  *  - central differences of curve_point and of the lower orders;
  *  - for inversion: the radial projection onto the circle, brute-force
  *    sampling and golden-section search, the ends of open curves, a
- *    straight line with non-uniform speed (bisection on x(t)).
+ *    straight line with non-uniform speed (bisection on x(t)), degenerate
+ *    and large curves, and the cases brute force once caught a miss on.
  */
 #include <math.h>
 #include <string.h>
