@@ -200,15 +200,8 @@ main(int argc, char *argv[])
 		cli_fail(&e);
 	now(t1);
 
-	/*
-	 * In a stream a record applies to the curve before it (dm(5)): one
-	 * before any curve has none.  Records for every curve come with -c.
-	 */
-	if (doc.nloose > 0) {
-		dm_errf(&e, doc.loose[0].file, doc.loose[0].line,
-		    "record before any curve: in a stream a record applies to the curve before it (records for every curve go in a -c file)");
+	if (solve_records_placed(&doc, &e) < 0)
 		cli_fail(&e);
-	}
 	/* Each curve gets its own records, then those of the -c files. */
 	rep = calloc((size_t)doc.nobj + 1, sizeof *rep);
 	if (rep == NULL) {

@@ -2,7 +2,6 @@
  * dmstiff - the stiffness matrix K_ij = int alpha N_i'N_j' + beta N_i''N_j''
  * of each curve, as a stiffness block, a dense matrix, or an energy.
  */
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,6 +10,7 @@
 #include "band.h"
 #include "cli.h"
 #include "format.h"
+#include "solve.h"
 #include "stiffness.h"
 
 static const char usage_text[] =
@@ -70,12 +70,8 @@ main(int argc, char *argv[])
 	if (dm_read_path(argc == 1 ? argv[0] : "-", &doc, &e) < 0)
 		cli_fail(&e);
 
-	/* In a stream a record applies to the curve before it (dm(5)). */
-	if (doc.nloose > 0) {
-		dm_errf(&e, doc.loose[0].file, doc.loose[0].line,
-		    "record before any curve: in a stream a record applies to the curve before it");
+	if (solve_records_placed(&doc, &e) < 0)
 		cli_fail(&e);
-	}
 	/* Compute every block first: nothing is written when a curve fails. */
 	ks = calloc((size_t)doc.nobj + 1, sizeof *ks);
 	if (ks == NULL) {
@@ -104,13 +100,8 @@ main(int argc, char *argv[])
 			cli_fail(&e);
 		}
 		stiffness_add(c->n, c->p, c->U, alpha, beta, 0, ks[i].K);
-		for (j = 0; (size_t)j < len && isfinite(ks[i].K[j]); j++)
-			;
-		if ((size_t)j < len) {
-			dm_errf(&e, c->file, c->line,
-			    "the stiffness matrix overflows a double (stiffness too large or knot spans too short)");
+		if (stiffness_finite(ks[i].K, len, c->file, c->line, &e) < 0)
 			cli_fail(&e);
-		}
 	}
 
 	if (out_open(&out, outpath, &e) < 0)

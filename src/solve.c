@@ -276,17 +276,6 @@ column(double *a, int n, int c)
 	return a ? a + (size_t)c * (size_t)n : NULL;
 }
 
-static double
-binom(int n, int k)
-{
-	double b = 1;
-	int i;
-
-	for (i = 1; i <= k; i++)
-		b = b * (n - k + i) / i;
-	return b;
-}
-
 /* The order-th derivative of sum N_i col_i at t. */
 static double
 col_deriv(int n, int p, const double *U, const double *col, double t, int order)
@@ -465,7 +454,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 {
 	int n = c->n, p = c->p, m, i, k, j, cc, iter, rational = c->rational;
 	size_t len = (size_t)n * (size_t)(p + 1);
-	double alpha = o->alpha, beta = o->beta, md, scale, prev;
+	double alpha = o->alpha, beta = o->beta, md, scale, prev, bc;
 	double *Ph0 = NULL, *Ph = NULL, *D = NULL, *f = NULL;
 	double *tgt = NULL, *tt = NULL, *est = NULL, *P = NULL, *wd = NULL;
 	double ders[3 * (DM_MAXDEG + 1)];
@@ -591,13 +580,8 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 		stiffness_add(n, p, c->U, alpha, beta, 0, s.H);
 	if (o->rest && o->gamma > 0)
 		stiffness_add(n, p, c->U, 0, 0, o->gamma, s.H);
-	for (i = 0; i < (int)len && isfinite(s.H[i]); i++)
-		;
-	if (i < (int)len) {
-		dm_errf(e, c->file, c->line,
-		    "the stiffness matrix overflows a double (stiffness too large or knot spans too short)");
+	if (stiffness_finite(s.H, len, c->file, c->line, e) < 0)
 		goto out;
-	}
 	md = 0;
 	for (i = 0; i < n; i++)
 		md += s.H[(size_t)i * (p + 1)];
@@ -745,7 +729,8 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 					tgt[k] = q->w * q->x[cc];
 					continue;
 				}
-				for (j = 0; j < q->order; j++) {
+				/* bc = binom(order, j), built up along j. */
+				for (j = 0, bc = 1; j < q->order; bc = bc * (q->order - j) / (j + 1), j++) {
 					double cj = est[((size_t)k * (DM_MAXDEG + 1) + j) * 3 + cc];
 					int l;
 
@@ -757,7 +742,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 						}
 					if (l == m)
 						unknown = 1;
-					tgt[k] += binom(q->order, j) * w[q->order - j] * cj;
+					tgt[k] += bc * w[q->order - j] * cj;
 				}
 			}
 			coord(&s, column(f, n, cc), tgt, column(o->rest ? Ph0 : NULL, n, cc), tt,
@@ -866,6 +851,15 @@ out:
 	if (rc < 0)
 		solve_report_free(r);
 	return rc;
+}
+
+int
+solve_records_placed(const struct dm_doc *doc, struct dm_err *e)
+{
+	if (doc->nloose == 0)
+		return 0;
+	return dm_errf(e, doc->loose[0].file, doc->loose[0].line,
+	    "record before any curve: in a stream a record applies to the curve before it (records for every curve go in a dmsolve -c file)");
 }
 
 void

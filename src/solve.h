@@ -94,4 +94,11 @@ int solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
     struct solve_report *r, struct dm_err *e);
 void solve_report_free(struct solve_report *r);
 
+/*
+ * In a stream a record applies to the curve before it (dm(5)): -1 with e
+ * filled when doc has records before any curve (loose records belong in
+ * a dmsolve -c file).
+ */
+int solve_records_placed(const struct dm_doc *doc, struct dm_err *e);
+
 #endif

@@ -136,6 +136,19 @@ stiffness_add(int n, int p, const double *U, double alpha, double beta,
 	}
 }
 
+int
+stiffness_finite(const double *K, size_t len, const char *file, long line,
+    struct dm_err *e)
+{
+	size_t i;
+
+	for (i = 0; i < len; i++)
+		if (!isfinite(K[i]))
+			return dm_errf(e, file, line,
+			    "the stiffness matrix overflows a double (stiffness too large or knot spans too short)");
+	return 0;
+}
+
 double
 stiffness_energy(int n, int p, const double *K, const double *x, int stride)
 {

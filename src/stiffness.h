@@ -15,6 +15,8 @@
 
 #include <stddef.h>
 
+#include "err.h"
+
 /* The default stiffnesses of dmstiff and dmsolve (-a, -b). */
 #define DM_ALPHA	1.0
 #define DM_BETA		1.0
@@ -36,6 +38,14 @@ void gauss_legendre(int m, double *x, double *w);
  */
 void stiffness_add(int n, int p, const double *U, double alpha, double beta,
     double gamma, double *K);
+
+/*
+ * 0 when every one of the len entries of K is finite, else -1 with e
+ * filled at file:line: stiffnesses near the largest double, or knot spans
+ * near the smallest (K grows as 1 / h^3), overflow.
+ */
+int stiffness_finite(const double *K, size_t len, const char *file, long line,
+    struct dm_err *e);
 
 /* 1/2 x^T K x, for x of n numbers taken every stride doubles. */
 double stiffness_energy(int n, int p, const double *K, const double *x, int stride);

@@ -9,23 +9,12 @@
 bats_require_minimum_version 1.5.0
 
 load bats-helpers
+load dmsolve-helpers
 
 setup() {
 	: "${BIN:=$BATS_TEST_DIRNAME/../bin}"
 	T=$BATS_TEST_TMPDIR
 	D=$BATS_TEST_DIRNAME/../data
-}
-
-# as in dmsolve.bats: each point/deriv record of OUT holds to TOL
-constraint_check() {
-	local out="$1" tol="$2" k t x y z
-	grep -E '^(point|deriv) ' "$out" | while read -r kw a b c d e f; do
-		if [ "$kw" = point ]; then k=0 t=$a x=$b y=$c z=$d
-		else k=$a t=$b x=$c y=$d z=$e; fi
-		"$BIN/dmeval" -d "$k" -t "$t" "$out" |
-		    awk -v k="$k" -v x="$x" -v y="$y" -v z="$z" \
-		    '{ c = 3 * k; print $(c + 1) - x; print $(c + 2) - y; print $(c + 3) - z }'
-	done | max_within '$1' "$tol"
 }
 
 # w(0.5) of a curve with the Example 2 knots, from its cp records

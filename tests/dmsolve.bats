@@ -9,6 +9,7 @@
 bats_require_minimum_version 1.5.0
 
 load bats-helpers
+load dmsolve-helpers
 
 setup() {
 	: "${BIN:=$BATS_TEST_DIRNAME/../bin}"
@@ -29,19 +30,6 @@ setup() {
 	# a straight cubic beam along x, 9 control points
 	awk 'BEGIN { print "curve beam"; print "degree 3"
 		for (i = 0; i < 9; i++) print "cp", i / 8, 0, 0; print "end" }' > "$T/beam.dm"
-}
-
-# constraint_check OUT TOL: each point/deriv record of OUT (dmsolve's
-# output) holds on OUT's curve to TOL, evaluated by dmeval
-constraint_check() {
-	local out="$1" tol="$2" k t x y z
-	grep -E '^(point|deriv) ' "$out" | while read -r kw a b c d e; do
-		if [ "$kw" = point ]; then k=0 t=$a x=$b y=$c z=$d
-		else k=$a t=$b x=$c y=$d z=$e; fi
-		"$BIN/dmeval" -d "$k" -t "$t" "$out" |
-		    awk -v k="$k" -v x="$x" -v y="$y" -v z="$z" \
-		    '{ c = 3 * k; print $(c + 1) - x; print $(c + 2) - y; print $(c + 3) - z }'
-	done | max_within '$1' "$tol"
 }
 
 @test "example 1: the five point constraints hold (penalty to 1e-7, exact to 1e-12)" {

@@ -9,23 +9,7 @@
 #include "band.h"
 
 #include "brute.h"
-
-static int failed;
-
-static void
-check(int ok, const char *what)
-{
-	printf("%s - %s\n", ok ? "ok" : "not ok", what);
-	if (!ok)
-		failed = 1;
-}
-
-static double
-rnd(unsigned *s)
-{
-	*s = *s * 1103515245u + 12345u;
-	return ((*s >> 8) & 0xffff) / 65536.0 - 0.5;
-}
+#include "tap.h"
 
 /* Dense A from the band. */
 static void
@@ -72,7 +56,7 @@ cond1(int n, int p, const double *a)
 
 /* A random symmetric positive definite band (diagonally dominant + scale). */
 static void
-spd(int n, int p, double *a, unsigned *seed, double dom)
+spd(int n, int p, double *a, double dom)
 {
 	int i, k;
 
@@ -80,14 +64,14 @@ spd(int n, int p, double *a, unsigned *seed, double dom)
 		a[i] = 0;
 	for (i = 0; i < n; i++)
 		for (k = 1; k <= p && i + k < n; k++)
-			a[i * (p + 1) + k] = rnd(seed);
+			a[i * (p + 1) + k] = rnd_in(-0.5, 0.5);
 	for (i = 0; i < n; i++) {
 		double s = 0;
 
 		for (k = -p; k <= p; k++)
 			if (k != 0)
 				s += fabs(band_get(n, p, a, i, i + k));
-		a[i * (p + 1)] = s * dom + 1e-3 + fabs(rnd(seed));
+		a[i * (p + 1)] = s * dom + 1e-3 + fabs(rnd_in(-0.5, 0.5));
 	}
 }
 
@@ -96,20 +80,19 @@ main(void)
 {
 	enum { N = 40 };
 	double a[N * 8], u[N * 8], A[N * N], b[3 * N], x[3 * N], y[N], work[3 * N];
-	unsigned seed = 7;
 	int n = N, p, i, r, bad;
 	double err, est, truth;
 
 	for (p = 1; p <= 7; p += 2) {
 		char what[128];
 
-		spd(n, p, a, &seed, 1.01);
+		spd(n, p, a, 1.01);
 		for (i = 0; i < n * (p + 1); i++)
 			u[i] = a[i];
-		check(band_cholesky(n, p, u, &bad) == 0, "cholesky of an spd band");
+		ok(band_cholesky(n, p, u, &bad) == 0, "cholesky of an spd band");
 		for (r = 0; r < 3; r++)
 			for (i = 0; i < n; i++)
-				b[r * n + i] = x[r * n + i] = rnd(&seed);
+				b[r * n + i] = x[r * n + i] = rnd_in(-0.5, 0.5);
 		band_solve(n, p, u, x, 3);
 		err = 0;
 		for (r = 0; r < 3; r++) {
@@ -120,7 +103,7 @@ main(void)
 					err = fabs(x[r * n + i] - b[r * n + i]);
 		}
 		snprintf(what, sizeof what, "p=%d three right-hand sides agree with dense elimination (%.1e)", p, err);
-		check(err < 1e-11, what);
+		ok(err < 1e-11, "%s", what);
 
 		/* band_mul against the dense product. */
 		band_mul(n, p, a, x, y);
@@ -135,13 +118,13 @@ main(void)
 			if (fabs(s - y[i]) > err)
 				err = fabs(s - y[i]);
 		}
-		check(err < 1e-13, "band_mul is the dense product");
+		ok(err < 1e-13, "band_mul is the dense product");
 
 		/* The condition estimate is a lower bound within a factor 3. */
 		est = band_condest(n, p, a, u, work);
 		truth = cond1(n, p, a);
 		snprintf(what, sizeof what, "p=%d condition estimate %.4g vs true %.4g", p, est, truth);
-		check(est <= truth * (1 + 1e-9) && est >= truth / 3, what);
+		ok(est <= truth * (1 + 1e-9) && est >= truth / 3, "%s", what);
 	}
 
 	/* An ill-conditioned band: the 1D Laplacian with one end held, cond ~ n^2. */
@@ -154,23 +137,23 @@ main(void)
 		a[(n - 1) * 2] = 1;	/* free end */
 		for (i = 0; i < n * 2; i++)
 			u[i] = a[i];
-		check(band_cholesky(n, p, u, &bad) == 0, "held laplacian factors");
+		ok(band_cholesky(n, p, u, &bad) == 0, "held laplacian factors");
 		est = band_condest(n, p, a, u, work);
 		truth = cond1(n, p, a);
-		check(est <= truth * (1 + 1e-9) && est >= truth / 3,
+		ok(est <= truth * (1 + 1e-9) && est >= truth / 3,
 		    "laplacian condition estimate within a factor 3");
 		/* Free at both ends: the constants are a null vector. */
 		a[0] = 1;
 		for (i = 0; i < n * 2; i++)
 			u[i] = a[i];
-		check(band_cholesky(n, p, u, &bad) == -1 && bad == n - 1,
+		ok(band_cholesky(n, p, u, &bad) == -1 && bad == n - 1,
 		    "singular band (constants in the null space) is refused at the last row");
 	}
 	{
 		/* A negative diagonal is refused at once. */
 		double m[4] = { -1, 0, 1, 0 };
 
-		check(band_cholesky(2, 1, m, &bad) == -1 && bad == 0, "indefinite band refused");
+		ok(band_cholesky(2, 1, m, &bad) == -1 && bad == 0, "indefinite band refused");
 	}
-	return failed;
+	return tap_done("test_band");
 }

@@ -15,16 +15,7 @@
 #include "solve.h"
 
 #include "brute.h"
-
-static int failed;
-
-static void
-check(int ok, const char *what)
-{
-	printf("%s - %s\n", ok ? "ok" : "not ok", what);
-	if (!ok)
-		failed = 1;
-}
+#include "tap.h"
 
 static const double U1[] = { 0, 0, 0, 0, 0.3, 0.7, 1, 1, 1, 1 };
 static const double P1[] = { 0, 0, 0, 1, 2, 0, 3, 3, 0, 5, 3, 0, 7, 2, 0, 8, 0, 0 };
@@ -173,9 +164,9 @@ main(void)
 	mkcurve(&ex, 6, 3, U1, P1, NULL);
 	o = opts(1, 1);
 	o.exact = 1;
-	check(run(&ex, r, 5, &o, &e) == 0, "example 1 exact solves");
+	ok(run(&ex, r, 5, &o, &e) == 0, "example 1 exact solves");
 	snprintf(what, sizeof what, "exact constraints hold to 1e-12 relative (%.1e)", worst_residual(&ex, r, 5) / 8);
-	check(worst_residual(&ex, r, 5) <= 1e-12 * 8, what);
+	ok(worst_residual(&ex, r, 5) <= 1e-12 * 8, "%s", what);
 	{
 		int ord[5] = { 0, 0, 0, 0, 0 }, cc;
 		double T[5], tg[5], x[6], d = 0;
@@ -191,7 +182,7 @@ main(void)
 					d = fabs(x[i] - ex.P[4 * i + cc]);
 		}
 		snprintf(what, sizeof what, "exact solution equals the dense KKT solution (%.1e)", d);
-		check(d < 1e-9, what);
+		ok(d < 1e-9, "%s", what);
 	}
 	/* KKT: K P lies in the span of the constraint rows (least squares). */
 	{
@@ -227,7 +218,7 @@ main(void)
 			}
 		}
 		snprintf(what, sizeof what, "kkt: the energy gradient is in the span of the constraint rows (%.1e of |KP|)", resid / size);
-		check(resid / size < 1e-9, what);
+		ok(resid / size < 1e-9, "%s", what);
 	}
 
 	/* Penalty converges to exact as a grows, about like 1/a. */
@@ -248,13 +239,13 @@ main(void)
 			curve_free(&c);
 		}
 		snprintf(what, sizeof what, "penalty solution -> exact like 1/a (a = 1e10: %.1e)", prev);
-		check(mono && prev < 1e-6, what);
+		ok(mono && prev < 1e-6, "%s", what);
 		mkcurve(&c, 6, 3, U1, P1, NULL);
 		o = opts(1, 1);
 		run(&c, r, 5, &o, &e);
 		d = maxdiff(&c, &ex);
 		snprintf(what, sizeof what, "default penalty is within 1e-7 of exact (%.1e)", d / 8);
-		check(d / 8 < 1e-7, what);
+		ok(d / 8 < 1e-7, "%s", what);
 		curve_free(&c);
 	}
 
@@ -272,7 +263,7 @@ main(void)
 			mkcurve(&c, 5, 1, U, P, NULL);
 			o = opts(2, 0);
 			o.exact = j;
-			check(run(&c, r + 10, 2, &o, &e) == 0, j ? "degree 1 exact" : "degree 1 penalty");
+			ok(run(&c, r + 10, 2, &o, &e) == 0, j ? "degree 1 exact" : "degree 1 penalty");
 			for (i = 0; i < 5; i++) {
 				double s = U[i + 1], want[3] = { 1 + 4 * s, 2 - 4 * s, 3 + 4 * s };
 				int cc;
@@ -283,7 +274,7 @@ main(void)
 			}
 			snprintf(what, sizeof what, "%s: degree 1, alpha only: the straight segment, P_i at t = U_i+1 (%.1e)",
 			    j ? "exact" : "penalty", d);
-			check(d < (j ? 1e-13 : 1e-6), what);
+			ok(d < (j ? 1e-13 : 1e-6), "%s", what);
 			curve_free(&c);
 		}
 	}
@@ -293,9 +284,9 @@ main(void)
 	mkcurve(&ref, 6, 3, U1, P1, NULL);
 	o = opts(1, 1);
 	o.rest = 1;
-	check(run(&c, r, 0, &o, &e) == 0 && maxdiff(&c, &ref) == 0, "rest mode with no constraints returns the input");
+	ok(run(&c, r, 0, &o, &e) == 0 && maxdiff(&c, &ref) == 0, "rest mode with no constraints returns the input");
 	o.gamma = 3;
-	check(run(&c, r, 0, &o, &e) == 0 && maxdiff(&c, &ref) == 0, "rest mode -g with no constraints returns the input");
+	ok(run(&c, r, 0, &o, &e) == 0 && maxdiff(&c, &ref) == 0, "rest mode -g with no constraints returns the input");
 	/* Rest mode with constraints met by the input changes nothing. */
 	{
 		double pt[3];
@@ -306,7 +297,7 @@ main(void)
 		o.exact = 1;
 		run(&c, r + 12, 1, &o, &e);
 		snprintf(what, sizeof what, "rest mode: a constraint the input meets leaves it (%.1e)", maxdiff(&c, &ref));
-		check(maxdiff(&c, &ref) < 1e-12, what);
+		ok(maxdiff(&c, &ref) < 1e-12, "%s", what);
 	}
 	curve_free(&c);
 	curve_free(&ref);
@@ -327,23 +318,23 @@ main(void)
 		mkcurve(&c, 9, 3, U, line, NULL);
 		o = opts(0, 1);
 		o.exact = 1;
-		check(run(&c, r, 3, &o, &e) == 0, "beam: ends held, a force down in the middle");
+		ok(run(&c, r, 3, &o, &e) == 0, "beam: ends held, a force down in the middle");
 		curve_point(&c, 0.5, mid);
-		check(mid[1] < 0, "beam: the middle moves the way the force pushes");
+		ok(mid[1] < 0, "beam: the middle moves the way the force pushes");
 		for (j = 1; j < 10; j++) {
 			curve_point(&c, 0.5 - j / 20.0, lo);
 			curve_point(&c, 0.5 + j / 20.0, hi);
 			if (fabs(lo[1] - hi[1]) > 1e-12 || fabs(lo[0] + hi[0] - 1) > 1e-12 || lo[1] < mid[1] || lo[1] > 0)
 				sym = 0;
 		}
-		check(sym, "beam: deflection symmetric, largest in the middle, never above the line");
+		ok(sym, "beam: deflection symmetric, largest in the middle, never above the line");
 		curve_free(&c);
 		r[2].x[1] = -2;
 		mkcurve(&c, 9, 3, U, line, NULL);
 		run(&c, r, 3, &o, &e);
 		curve_point(&c, 0.5, mid2);
 		snprintf(what, sizeof what, "beam: twice the force, twice the deflection (%.6g vs %.6g)", mid2[1], mid[1]);
-		check(fabs(mid2[1] - 2 * mid[1]) < 1e-12, what);
+		ok(fabs(mid2[1] - 2 * mid[1]) < 1e-12, "%s", what);
 		curve_free(&c);
 	}
 
@@ -382,7 +373,7 @@ main(void)
 			 */
 			snprintf(what, sizeof what, "%s: NURBS with equal weights = the B-spline manipulation (%.1e)",
 			    j ? "exact" : "penalty", d);
-			check(d < (j ? 1e-12 : 1e-6 * 8), what);
+			ok(d < (j ? 1e-12 : 1e-6 * 8), "%s", what);
 			curve_free(&c);
 			curve_free(&ref);
 		}
@@ -415,7 +406,7 @@ main(void)
 		i = run(&c, r, 5, &o, &e);
 		if (i < 0)
 			printf("# %s\n", e.msg);
-		check(i == 0, "nurbs example solves exactly");
+		ok(i == 0, "nurbs example solves exactly");
 		for (i = 0; i < 6; i++)
 			if (fabs(wsol[i] - c.P[4 * i + 3]) > d)
 				d = fabs(wsol[i] - c.P[4 * i + 3]);
@@ -430,10 +421,10 @@ main(void)
 					d = fabs(x[i] / wsol[i] - c.P[4 * i + cc]);
 		}
 		snprintf(what, sizeof what, "4D solution equals the dense homogeneous formulation (%.1e)", d);
-		check(d < 1e-9, what);
+		ok(d < 1e-9, "%s", what);
 		snprintf(what, sizeof what, "nurbs: every point constraint holds in 3D (%.1e)", worst_residual(&c, r, 5));
-		check(worst_residual(&c, r, 5) < 1e-11, what);
-		check(fabs(curve_weight(&c, 0.5) - 1.4) < 1e-12, "nurbs: w(T) is the constraint weight");
+		ok(worst_residual(&c, r, 5) < 1e-11, "%s", what);
+		ok(fabs(curve_weight(&c, 0.5) - 1.4) < 1e-12, "nurbs: w(T) is the constraint weight");
 		curve_free(&c);
 	}
 
@@ -454,10 +445,10 @@ main(void)
 			mkcurve(&c, 6, 3, U1, P1, W);
 			o = opts(1, 1);
 			o.exact = j;
-			check(run(&c, r, 6, &o, &e) == 0, "rational tangents and a second derivative solve");
+			ok(run(&c, r, 6, &o, &e) == 0, "rational tangents and a second derivative solve");
 			snprintf(what, sizeof what, "%s: rational derivative constraints hold in 3D (%.1e)",
 			    j ? "exact" : "penalty", worst_residual(&c, r, 6) / scale);
-			check(worst_residual(&c, r, 6) / scale < (j ? 1e-9 : 1e-6), what);
+			ok(worst_residual(&c, r, 6) / scale < (j ? 1e-9 : 1e-6), "%s", what);
 			curve_free(&c);
 		}
 	}
@@ -480,9 +471,9 @@ main(void)
 		o.exact = 1;
 		i = run(&c, r, 4, &o, &e);
 		printf("# %s\n", e.msg);
-		check(i == -1 && strstr(e.msg, "weight of control point") && strstr(e.msg, "60"),
+		ok(i == -1 && strstr(e.msg, "weight of control point") && strstr(e.msg, "60"),
 		    "a weight driven <= 0 is an error naming the point and the weights");
-		check(maxdiff(&c, &ref) == 0, "the curve is left as it was on failure");
+		ok(maxdiff(&c, &ref) == 0, "the curve is left as it was on failure");
 		curve_free(&c);
 		curve_free(&ref);
 	}
@@ -505,16 +496,16 @@ main(void)
 			i = run(&c, r, bad[j].nr, &o, &e);
 			printf("# %s\n", e.msg);
 			snprintf(what, sizeof what, "refused: %s", bad[j].want);
-			check(i == -1 && strstr(e.msg, bad[j].want) != NULL, what);
+			ok(i == -1 && strstr(e.msg, bad[j].want) != NULL, "%s", what);
 			curve_free(&c);
 		}
 		mkcurve(&c, 6, 3, U1, P1, NULL);
 		r[0] = rec(DM_REC_TANGENT, 1, 0.5, 1, 0, 0);
 		o = opts(1, 1);
 		i = run(&c, r, 1, &o, &e);
-		check(i == -1 && strstr(e.msg, "free to move") != NULL, "refused: tangent alone with stretching");
+		ok(i == -1 && strstr(e.msg, "free to move") != NULL, "refused: tangent alone with stretching");
 		curve_free(&c);
 	}
 	curve_free(&ex);
-	return failed;
+	return tap_done("test_solve");
 }

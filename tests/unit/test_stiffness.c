@@ -13,16 +13,7 @@
 #include "stiffness.h"
 
 #include "brute.h"
-
-static int failed;
-
-static void
-check(int ok, const char *what)
-{
-	printf("%s - %s\n", ok ? "ok" : "not ok", what);
-	if (!ok)
-		failed = 1;
-}
+#include "tap.h"
 
 static double
 kget(int n, int p, const double *K, int i, int j)
@@ -75,9 +66,9 @@ main(void)
 		}
 		if (m == 1 || m == 3 || m == 4 || m == DM_MAXDEG + 1) {
 			snprintf(what, sizeof what, "gauss-legendre %d points exact to degree %d (%.1e)", m, 2 * m - 1, worst);
-			check(worst < 1e-13, what);
+			ok(worst < 1e-13, "%s", what);
 		} else if (worst >= 1e-13)
-			check(0, "gauss-legendre exactness");
+			ok(0, "gauss-legendre exactness");
 	}
 
 	/* The paper's Example 1 knot vector and a non-uniform one with a double knot. */
@@ -105,8 +96,8 @@ main(void)
 						e0 = fabs(bf);
 				}
 			snprintf(what, sizeof what, "knots %d: K (+gamma M) matches composite simpson (rel %.1e)", c + 1, err / scale);
-			check(err / scale < 1e-10, what);
-			check(e0 == 0, "brute force is zero outside the band |i-j| <= p");
+			ok(err / scale < 1e-10, "%s", what);
+			ok(e0 == 0, "brute force is zero outside the band |i-j| <= p");
 			/* Symmetry: the brute force (j, i) equals (i, j) = the band. */
 			err = 0;
 			for (i = 0; i < n; i++)
@@ -116,7 +107,7 @@ main(void)
 					if (fabs(d) > err)
 						err = fabs(d);
 				}
-			check(err / scale < 1e-10, "K(j,i) by brute force equals the stored K(i,j)");
+			ok(err / scale < 1e-10, "K(j,i) by brute force equals the stored K(i,j)");
 			free(K);
 		}
 	}
@@ -166,7 +157,7 @@ main(void)
 		}
 		if (p == 1 || p == 3 || p == DM_MAXDEG || worst > 1e-11 * diag) {
 			snprintf(what, sizeof what, "degree %d: K 1 = 0 (%.1e of the diagonal)", p, worst / diag);
-			check(worst <= 1e-11 * diag, what);
+			ok(worst <= 1e-11 * diag, "%s", what);
 		}
 		/* 1/2 int alpha |t'|^2 = (b - a) / 2 (and no bending). */
 		e = stiffness_energy(n, p, K, lin, 1);
@@ -174,7 +165,7 @@ main(void)
 		tol = 1e-13 * escale(n, p, K, lin);
 		if (p == 1 || p == 3 || p == DM_MAXDEG || fabs(e - exact) > tol) {
 			snprintf(what, sizeof what, "degree %d: energy of C(t) = t is (b-a)/2 (%.17g)", p, e);
-			check(fabs(e - exact) <= tol, what);
+			ok(fabs(e - exact) <= tol, "%s", what);
 		}
 		if (p >= 2) {
 			/* 1/2 int (2t)^2 + 2^2 dt = 2 (b^3 - a^3) / 3 + 2 (b - a). */
@@ -183,7 +174,7 @@ main(void)
 			tol = 1e-13 * escale(n, p, K, sq);
 			if (p == 2 || p == 3 || p == DM_MAXDEG || fabs(e - exact) > tol) {
 				snprintf(what, sizeof what, "degree %d: energy of C(t) = t^2 (%.17g vs %.17g)", p, e, exact);
-				check(fabs(e - exact) <= tol, what);
+				ok(fabs(e - exact) <= tol, "%s", what);
 			}
 		}
 		/* Bending alone: linear functions cost nothing. */
@@ -197,7 +188,7 @@ main(void)
 			exact = stiffness_energy(n, p, K, sq, 1);	/* = 2 (b - a) */
 			if (p == 3 || p == DM_MAXDEG || fabs(e) > t1 || fabs(exact - 2 * (b - a)) > t2) {
 				snprintf(what, sizeof what, "degree %d: bending energy of t is 0 (%.1e), of t^2 is 2(b-a)", p, e);
-				check(fabs(e) <= t1 && fabs(exact - 2 * (b - a)) <= t2, what);
+				ok(fabs(e) <= t1 && fabs(exact - 2 * (b - a)) <= t2, "%s", what);
 			}
 		}
 		free(U);
@@ -211,16 +202,16 @@ main(void)
 	{
 		static const double U[] = { 0, 0, 0.25, 0.5, 0.75, 1, 1 };
 		double K[5 * 2] = { 0 };
-		int ok = 1, i;
+		int good = 1, i;
 
 		stiffness_add(5, 1, U, 2, 7, 0, K);
 		for (i = 0; i < 5; i++) {
 			double d = (i == 0 || i == 4) ? 8 : 16;
 
 			if (fabs(K[i * 2] - d) > 1e-13 || (i < 4 && fabs(K[i * 2 + 1] + 8) > 1e-13))
-				ok = 0;
+				good = 0;
 		}
-		check(ok, "degree 1: K = alpha/h tridiag(-1, 2, -1), beta has no effect");
+		ok(good, "degree 1: K = alpha/h tridiag(-1, 2, -1), beta has no effect");
 	}
-	return failed;
+	return tap_done("test_stiffness");
 }
