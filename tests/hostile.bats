@@ -252,8 +252,13 @@ every_case() {
 	rc=$(timeout "$LIMIT_SECS" sh -c '"$1" -n 2000000 data/circle.dm 2>"$2"; echo $? > "$3"' sh \
 	    "$BIN/dmeval" "$T/err" "$T/rc" | head -c 10 | wc -c)
 	[ "$rc" -eq 10 ]
-	[ "$(cat "$T/rc")" -eq 141 ]
-	[ ! -s "$T/err" ]
+	# a shell that started with SIGPIPE ignored cannot restore it: then
+	# the tool sees EPIPE, as below
+	case $(cat "$T/rc") in
+	141) [ ! -s "$T/err" ] ;;
+	1) grep -q '^dmeval: <stdout>: write error: Broken pipe$' "$T/err" ;;
+	*) false ;;
+	esac
 	# SIGPIPE ignored (as under some daemons and CI runners): EPIPE, exit 1
 	rc=$(timeout "$LIMIT_SECS" sh -c 'trap "" PIPE; "$1" -n 2000000 data/circle.dm 2>"$2"; echo $? > "$3"' sh \
 	    "$BIN/dmeval" "$T/err" "$T/rc" | head -c 10 | wc -c)
