@@ -74,7 +74,7 @@ io() {	# io TOOL: "read_cpu solve_cpu write_cpu", best of 3 by read + write
 				if ($i == "write") w = $(i + 4)
 			}
 			print r, s, w }'
-	done | sort -k 4 -n | awk '{ print $1, $2, $3, $1 + $3 }' | sort -k 4 -n | head -1
+	done | awk '{ print $1, $2, $3, $1 + $3 }' | sort -k 4 -n | head -1
 }
 s_dm=$(io bin/dmsolve)
 s_lc=$(io "$tmp/dmsolve_libc")
