@@ -54,6 +54,12 @@ install: all
 lint:
 	mandoc -Tlint -W warning man/*
 
+# Regenerate the power-of-ten table of num.c (src/gen/numtab.c makes it).
+numtab:
+	@mkdir -p $(B)
+	$(CC) $(CFLAGS) -o $(B)/numtab src/gen/numtab.c
+	$(B)/numtab > src/numtab.h
+
 # Benchmarks (never timed tests): tests/bench/*.sh, figures on stdout.
 bench: all
 	@sh tests/bench/run
@@ -77,7 +83,7 @@ figures: all
 clean:
 	rm -rf build build-* bin out
 
-.PHONY: all check check-full install lint bench demo interop figures clean
+.PHONY: numtab all check check-full install lint bench demo interop figures clean
 .SECONDARY: $(LIBOBJ)
 
 # Hardening (issue 7).  make asan: the tools and unit tests built with

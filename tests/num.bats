@@ -20,8 +20,8 @@ line_curve() {
 	printf 'curve l\ndegree 1\ncp %s\ncp %s\nend\n' "$1" "$2" > "$T/l.dm"
 }
 
-@test "src/numtab.h is what tools/numtab.c generates" {
-	cc -std=c11 -o "$T/numtab" "$ROOT/tools/numtab.c"
+@test "src/numtab.h is what src/gen/numtab.c generates" {
+	cc -std=c11 -o "$T/numtab" "$ROOT/src/gen/numtab.c"
 	"$T/numtab" > "$T/numtab.h"
 	cmp "$T/numtab.h" "$ROOT/src/numtab.h"
 }
