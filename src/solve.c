@@ -15,8 +15,13 @@
 #include "solve.h"
 #include "stiffness.h"
 
-/* Sweeps of the rational derivative iteration before it is a failure. */
-#define MAXITER	100
+/*
+ * Newton steps of the rational derivative iteration before it is a
+ * failure (two suffice: the map is affine), and the most unknowns it takes
+ * (one banded solve each, and a dense LU of that order).
+ */
+#define MAXITER		8
+#define MAXUNKNOWN	200
 
 /* One constraint row: the order-k basis derivatives at T, N[first..first+p]. */
 struct row {
@@ -426,6 +431,141 @@ determined(const struct dm_curve *c, const struct solve_report *r, double alpha,
 	    "bending alone (alpha 0) leaves straight lines free: give two point constraints at different parameters, or a point and a tangent, or stretching (-a)");
 }
 
+/*
+ * The constraint that gives C^(j)(T) exactly for constraint k (one of
+ * order j at the same parameter), or -1: that derivative is unknown.
+ */
+static int
+known_at(const struct solve_report *r, int k, int j)
+{
+	int l;
+
+	for (l = 0; l < r->ncon; l++)
+		if (r->con[l].order == j && r->con[l].t == r->con[k].t)
+			return l;
+	return -1;
+}
+
+/* LU with partial pivoting of the dense n x n a, in place. */
+static int
+lu_factor(double *a, int n, int *piv)
+{
+	int i, j, k, b;
+	double t, big = 0;
+
+	for (i = 0; i < n * n; i++)
+		if (fabs(a[i]) > big)
+			big = fabs(a[i]);
+	for (k = 0; k < n; k++) {
+		for (b = k, i = k + 1; i < n; i++)
+			if (fabs(a[i * n + k]) > fabs(a[b * n + k]))
+				b = i;
+		piv[k] = b;
+		if (!(fabs(a[b * n + k]) > 1e-13 * big))
+			return -1;
+		for (j = 0; j < n; j++) {
+			t = a[k * n + j];
+			a[k * n + j] = a[b * n + j];
+			a[b * n + j] = t;
+		}
+		for (i = k + 1; i < n; i++) {
+			a[i * n + k] /= a[k * n + k];
+			for (j = k + 1; j < n; j++)
+				a[i * n + j] -= a[i * n + k] * a[k * n + j];
+		}
+	}
+	return 0;
+}
+
+static void
+lu_solve(const double *a, const int *piv, int n, double *x)
+{
+	int i, j;
+	double t;
+
+	for (i = 0; i < n; i++) {
+		t = x[piv[i]];
+		x[piv[i]] = x[i];
+		x[i] = t;
+		for (j = 0; j < i; j++)
+			x[i] -= a[i * n + j] * x[j];
+	}
+	for (i = n - 1; i >= 0; i--) {
+		for (j = i + 1; j < n; j++)
+			x[i] -= a[i * n + j] * x[j];
+		x[i] /= a[i * n + i];
+	}
+}
+
+/*
+ * The unknown lower derivatives (uk, uj: constraint and order) and the
+ * factored I - J of the Newton iteration: column b of J is the change of
+ * every unknown C^(j)(T) when guess b grows by 1, from the linear operator
+ * alone (no forces, no targets but guess b's share, binom(k, j) w^(k-j),
+ * of its constraint's target), evaluated with the weights w fixed.
+ */
+static int
+newton_jacobian(struct sys *s, const struct dm_curve *c, const struct solve_report *r,
+    const double *wd, const double *w, int nu, int **ukp, int **ujp, double **Jp,
+    int **pivp, struct dm_err *e)
+{
+	double ders[3 * (DM_MAXDEG + 1)], *t, *dx, *P, *J;
+	int *uk, *uj, n = s->n, k, j, a, b, i;
+	struct dm_curve tmp;
+
+	uk = *ukp = malloc((size_t)nu * sizeof *uk);
+	uj = *ujp = malloc((size_t)nu * sizeof *uj);
+	*pivp = malloc((size_t)nu * sizeof **pivp);
+	J = *Jp = malloc((size_t)nu * nu * sizeof *J);
+	t = calloc((size_t)s->m + 1, sizeof *t);
+	dx = malloc((size_t)n * sizeof *dx);
+	P = calloc(4 * (size_t)n, sizeof *P);
+	if (!uk || !uj || !*pivp || !J || !t || !dx || !P) {
+		free(t);
+		free(dx);
+		free(P);
+		return dm_errf(e, c->file, c->line, "out of memory");
+	}
+	for (a = 0, k = 0; k < r->ncon; k++)
+		for (j = 0; j < r->con[k].order; j++)
+			if (known_at(r, k, j) < 0) {
+				uk[a] = k;
+				uj[a++] = j;
+			}
+	tmp = *c;
+	tmp.P = P;
+	for (b = 0; b < nu; b++) {
+		int ord = r->con[uk[b]].order;
+		double bc = 1;
+
+		for (j = 0; j < uj[b]; j++)
+			bc = bc * (ord - j) / (j + 1);
+		t[uk[b]] = bc * wd[(size_t)uk[b] * (DM_MAXDEG + 1) + ord - uj[b]];
+		sys_solve(s, NULL, t, dx);
+		t[uk[b]] = 0;
+		/* x = dx / w, y = z = 0: C - C_old as a curve, w fixed. */
+		for (i = 0; i < n; i++) {
+			P[4 * (size_t)i] = dx[i] / w[i];
+			P[4 * (size_t)i + 3] = w[i];
+		}
+		for (a = 0; a < nu; a++) {
+			curve_derivs(&tmp, r->con[uk[a]].t, uj[a], ders);
+			J[a * nu + b] = (a == b) - ders[3 * uj[a]];
+		}
+	}
+	free(t);
+	free(dx);
+	free(P);
+	if (lu_factor(J, nu, *pivp) < 0) {
+		const struct dm_record *x = r->con[uk[0]].rec;
+
+		return dm_errf(e, x->file, x->line,
+		    "rational derivative constraints cannot be met with these weights (the newton matrix is singular): add a point constraint at t = %g",
+		    r->con[uk[0]].t);
+	}
+	return 0;
+}
+
 /* The condition message the man page documents. */
 static int
 cond_error(const struct dm_curve *c, double cond, struct dm_err *e)
@@ -454,13 +594,13 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 {
 	int n = c->n, p = c->p, m, i, k, j, cc, iter, rational = c->rational;
 	size_t len = (size_t)n * (size_t)(p + 1);
-	double alpha = o->alpha, beta = o->beta, md, scale, prev, bc;
+	double alpha = o->alpha, beta = o->beta, md, scale, bc, prev, *J = NULL, *res = NULL;
 	double *Ph0 = NULL, *Ph = NULL, *D = NULL, *f = NULL;
 	double *tgt = NULL, *tt = NULL, *est = NULL, *P = NULL, *wd = NULL;
 	double ders[3 * (DM_MAXDEG + 1)];
 	struct sys s;
 	struct dm_curve tmp;
-	int rc = -1, nf, nh, keep0;
+	int rc = -1, nf, nh, keep0, nu, *uk = NULL, *uj = NULL, *piv = NULL;
 
 	memset(r, 0, sizeof *r);
 	memset(&s, 0, sizeof s);
@@ -680,9 +820,12 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 					if (r->con[k].order == 0)
 						used += (size_t)snprintf(list + used, sizeof list - used, "%s%.7g",
 						    used ? ", " : "", r->con[k].w);
+				for (k = 0; k < m && r->con[k].order == 0; k++)
+					;
 				dm_errf(e, c->file, c->line,
-				    "weight of control point %d comes out %.3g <= 0: the constraint weights (%s) are too far apart",
-				    i, Ph[3 * (size_t)n + i], list);
+				    "weight of control point %d comes out %.3g <= 0: the constraint weights (%s)%s are too far apart",
+				    i, Ph[3 * (size_t)n + i], list,
+				    k < m ? " with w' kept at the derivative constraints" : "");
 				goto out;
 			}
 		/* w and its derivatives at each constraint, for the x, y, z targets. */
@@ -697,98 +840,117 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	 * constraint C^(k)(T) = V holds in 3D when
 	 *	(w C)^(k) = sum_j binom(k, j) w^(k-j) C^(j) = B_k P^h,
 	 * linear once w is known and the lower derivatives C^(j)(T), j < k,
-	 * are: from a constraint of order j at the same T when there is one,
-	 * else from the current curve, iterated to a fixed point.  For a
+	 * are: from a constraint of order j at the same T when there is one.
+	 * The others ("unknowns") start from the input curve and are found by
+	 * Newton's iteration on est = F(est), F the lower derivatives of the
+	 * curve solved with est.  F is affine (w is fixed), so its Jacobian J,
+	 * probed once with one banded solve per unknown, makes the first
+	 * step exact up to rounding and the second a check.  For a
 	 * non-rational curve w = 1 and the target is V itself.
 	 */
 	scale = 0;
 	for (i = 0; i < 4 * n; i++)
 		if ((i & 3) != 3 && fabs(c->P[i]) > scale)
 			scale = fabs(c->P[i]);
-	for (k = 0; k < m; k++)
-		if (rational && r->con[k].order > 0) {
+	if (scale <= 0)
+		scale = 1;
+	nu = 0;
+	for (k = 0; rational && k < m; k++)
+		if (r->con[k].order > 0) {
 			curve_derivs(c, r->con[k].t, r->con[k].order, ders);
 			memcpy(est + (size_t)k * 3 * (DM_MAXDEG + 1), ders,
 			    3 * (size_t)r->con[k].order * sizeof *est);
+			for (j = 0; j < r->con[k].order; j++)
+				if (known_at(r, k, j) < 0)
+					nu++;
 		}
+	if (nu > MAXUNKNOWN) {
+		dm_errf(e, c->file, c->line,
+		    "%d lower derivatives of rational derivative constraints are unknown (at most %d): add point constraints at their parameters",
+		    nu, MAXUNKNOWN);
+		goto out;
+	}
+	if (nu > 0) {
+		if (newton_jacobian(&s, c, r, wd, Ph + 3 * (size_t)n, nu, &uk, &uj, &J, &piv, e) < 0)
+			goto out;
+		if ((P = malloc(4 * (size_t)n * sizeof *P)) == NULL ||
+		    (res = malloc(3 * (size_t)nu * sizeof *res)) == NULL) {
+			dm_errf(e, c->file, c->line, "out of memory");
+			goto out;
+		}
+	}
 	for (iter = 0, prev = HUGE_VAL;; iter++) {
-		int unknown = 0;
 		double change = 0;
 
 		for (cc = 0; cc < 3; cc++) {
 			for (k = 0; k < m; k++) {
 				const struct solve_con *q = &r->con[k];
 				const double *w = wd + (size_t)k * (DM_MAXDEG + 1);
+				int l;
 
 				if (!rational) {
 					tgt[k] = q->x[cc];
 					continue;
 				}
-				tgt[k] = w[0] * q->x[cc];
 				if (q->order == 0) {
 					tgt[k] = q->w * q->x[cc];
 					continue;
 				}
+				tgt[k] = w[0] * q->x[cc];
 				/* bc = binom(order, j), built up along j. */
 				for (j = 0, bc = 1; j < q->order; bc = bc * (q->order - j) / (j + 1), j++) {
-					double cj = est[((size_t)k * (DM_MAXDEG + 1) + j) * 3 + cc];
-					int l;
-
-					/* A constraint of order j at the same T gives C^(j) exactly. */
-					for (l = 0; l < m; l++)
-						if (r->con[l].order == j && r->con[l].t == q->t) {
-							cj = r->con[l].x[cc];
-							break;
-						}
-					if (l == m)
-						unknown = 1;
-					tgt[k] += bc * w[q->order - j] * cj;
+					l = known_at(r, k, j);
+					tgt[k] += bc * w[q->order - j] * (l >= 0 ? r->con[l].x[cc] :
+					    est[((size_t)k * (DM_MAXDEG + 1) + j) * 3 + cc]);
 				}
 			}
 			coord(&s, column(f, n, cc), tgt, column(o->rest ? Ph0 : NULL, n, cc), tt,
 			    column(D, n, cc), Ph + (size_t)cc * n);
 		}
 		r->iterations = iter + 1;
-		if (!unknown)
+		if (nu == 0)
 			break;
-		/* The lower derivatives of the new curve: the next estimates. */
-		if (P == NULL && (P = malloc(4 * (size_t)n * sizeof *P)) == NULL) {
-			dm_errf(e, c->file, c->line, "out of memory");
-			goto out;
-		}
+		/* res = F(est) - est: the new curve's lower derivatives less the guess. */
 		to_cartesian(n, Ph, rational, NULL, P);
 		tmp = *c;
 		tmp.P = P;
-		for (k = 0; k < m; k++) {
-			double *ek = est + (size_t)k * 3 * (DM_MAXDEG + 1);
+		for (i = 0; i < nu; i++) {
+			double *ek = est + ((size_t)uk[i] * (DM_MAXDEG + 1) + uj[i]) * 3;
 
-			if (r->con[k].order == 0)
-				continue;
-			curve_derivs(&tmp, r->con[k].t, r->con[k].order, ders);
-			for (j = 0; j < 3 * r->con[k].order; j++) {
-				if (fabs(ders[j] - ek[j]) > change)
-					change = fabs(ders[j] - ek[j]);
-				ek[j] = ders[j];
+			curve_derivs(&tmp, r->con[uk[i]].t, uj[i], ders);
+			for (cc = 0; cc < 3; cc++) {
+				res[(size_t)cc * nu + i] = ders[3 * uj[i] + cc] - ek[cc];
+				if (fabs(res[(size_t)cc * nu + i]) > change)
+					change = fabs(res[(size_t)cc * nu + i]);
 			}
 		}
 		/*
-		 * Converged: the estimates moved by a rounding error, or (the
-		 * penalty system's rounding, about 1e-9 of the curve's size, is
-		 * a floor) they stopped shrinking once below 1e-6 of it.
+		 * Converged: the guess reproduces itself to rounding, measured
+		 * against the larger of the old and the new curve.  The penalty
+		 * system's rounding, about 1e-9 of the curve's size, is a floor
+		 * there: a step that no longer halves the residual below 1e-6 of
+		 * the size has reached it.
 		 */
-		if (scale <= 0)
-			scale = 1;
-		if (change <= 1e-14 * scale || (iter > 0 && change <= 1e-6 * scale &&
+		for (i = 0; i < 4 * n; i++)
+			if ((i & 3) != 3 && fabs(P[i]) > scale)
+				scale = fabs(P[i]);
+		if (change <= 1e-13 * scale || (!o->exact && change <= 1e-6 * scale &&
 		    change > prev / 2))
 			break;
 		prev = change;
 		if (iter + 1 >= MAXITER) {
-			for (k = 0; k < m && r->con[k].order == 0; k++)
-				;
-			dm_errf(e, r->con[k].rec->file, r->con[k].rec->line,
-			    "rational derivative constraint did not converge in %d iterations (the weights change fast near t = %g): add a point constraint at the same parameter",
-			    MAXITER, r->con[k].t);
+			const struct dm_record *x = r->con[uk[0]].rec;
+
+			dm_errf(e, x->file, x->line,
+			    "rational derivative constraint did not converge in %d newton steps (residual %.3g): add a point constraint at t = %g",
+			    MAXITER, change, r->con[uk[0]].t);
 			goto out;
+		}
+		/* Newton: est += (I - J)^-1 res, per coordinate (J is the same). */
+		for (cc = 0; cc < 3; cc++) {
+			lu_solve(J, piv, nu, res + (size_t)cc * nu);
+			for (i = 0; i < nu; i++)
+				est[((size_t)uk[i] * (DM_MAXDEG + 1) + uj[i]) * 3 + cc] += res[(size_t)cc * nu + i];
 		}
 	}
 
@@ -848,6 +1010,11 @@ out:
 	free(s.lam);
 	free(s.dlam);
 	free(s.schur);
+	free(J);
+	free(res);
+	free(uk);
+	free(uj);
+	free(piv);
 	if (rc < 0)
 		solve_report_free(r);
 	return rc;

@@ -117,3 +117,30 @@ dist_at() {
 	sed 's/^point 0.5 4 2.5 0$/tangent 0.5 4 0 0/' "$D/ex2" > "$T/t.dm"
 	expect_bad_input "dmsolve: $T/t.dm:26: " "tangent" "$BIN/dmsolve" -W 3=2 "$T/t.dm"
 }
+
+@test "rational tangents where the weights change fast: newton converges in two steps" {
+	# a plain fixed-point iteration contracts by only 0.98 a step here
+	cat > "$T/fast.dm" <<-'EOF'
+	curve
+	degree 3
+	knots 0 0 0 0 0.3 0.7 1 1 1 1
+	cp 0 0 0 1
+	cp 1 2 0 0.01
+	cp 3 3 0 100
+	cp 5 3 0 0.01
+	cp 7 2 0 1
+	cp 8 0 0 1
+	end
+	point 0 0 0 0
+	tangent 0.2 30 5 0
+	tangent 0.5 -10 8 0
+	point 1 8 0 0
+	EOF
+	run --separate-stderr "$BIN/dmsolve" -x -v "$T/fast.dm"
+	[ "$status" -eq 0 ]
+	echo "$stderr" | grep -q '; 2 rational iterations'
+	echo "$output" > "$T/out.dm"
+	# the curve is large here (energy 6e10): relative to its size
+	size=$(awk '$1 == "cp" { for (k = 2; k <= 4; k++) { v = $k < 0 ? -$k : $k; if (v > m) m = v } } END { print m }' "$T/out.dm")
+	constraint_check "$T/out.dm" "$(awk -v s="$size" 'BEGIN { print 1e-12 * s }')"
+}
