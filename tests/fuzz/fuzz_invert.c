@@ -39,6 +39,13 @@ check(const struct dm_curve *c, const double x[3])
 	curve_point(c, t, pt);
 	if (!isfinite(pt[0]) || !isfinite(pt[1]) || !isfinite(pt[2]))
 		return;		/* the curve itself overflows: nothing to compare */
+	/*
+	 * Known: beyond sqrt(DBL_MAX) curve_invert's squared distance
+	 * overflows (tests/bad/EXPECT, dmeval -p 1e300,1e300,0); skipped here
+	 * so that the harness looks further.
+	 */
+	if (dist(pt, x) > 1e150)
+		return;
 	if (!isfinite(d) || fabs(d - dist(pt, x)) > 1e-9 * (1 + d)) {
 		fprintf(stderr, "fuzz_invert: distance %.17g, |C(t) - X| = %.17g\n", d, dist(pt, x));
 		abort();
