@@ -141,10 +141,42 @@ solve_one(int n, int p, const double *u, double *x)
 void
 band_solve(int n, int p, const double *u, double *b, int nrhs)
 {
+	size_t i, k, k0, np = (size_t)n, pp = (size_t)p;
+	const double *row;
+	double d, s;
 	int r;
 
-	for (r = 0; r < nrhs; r++)
-		solve_one(n, p, u, b + (size_t)r * (size_t)n);
+	if (nrhs == 1) {
+		solve_one(n, p, u, b);
+		return;
+	}
+	/*
+	 * All right-hand sides row by row, so that each entry of U is read
+	 * from memory once for all of them.
+	 */
+	for (i = 0; i < np; i++) {
+		k0 = i < pp ? 0 : i - pp;
+		d = u[i * (pp + 1)];
+		for (r = 0; r < nrhs; r++) {
+			double *x = b + (size_t)r * np;
+
+			s = x[i];
+			for (k = k0; k < i; k++)
+				s -= u[i + k * pp] * x[k];
+			x[i] = s / d;
+		}
+	}
+	for (i = np; i-- > 0;) {
+		row = u + i * (pp + 1);
+		for (r = 0; r < nrhs; r++) {
+			double *x = b + (size_t)r * np;
+
+			s = x[i];
+			for (k = 1; k <= pp && i + k < np; k++)
+				s -= row[k] * x[i + k];
+			x[i] = s / row[0];
+		}
+	}
 }
 
 double

@@ -274,6 +274,36 @@ coord(struct sys *s, const double *f, const double *t, const double *base,
 		x[i] = base[i] + d[i];
 }
 
+/*
+ * The penalty method for x, y and z at once (columns cc * n of f, base,
+ * d and x; targets t[cc * m + k]): one pass of the banded solve serves all
+ * three right-hand sides.  As coord() otherwise.
+ */
+static void
+penalty3(struct sys *s, const double *f, const double *t, const double *base,
+    double *d, double *x)
+{
+	int n = s->n, p = s->p, m = s->m, k, i, cc;
+	double *y = base ? d : x, tk;
+
+	for (cc = 0; cc < 3; cc++) {
+		double *yc = y + (size_t)cc * n;
+
+		for (i = 0; i < n; i++)
+			yc[i] = f ? f[(size_t)cc * n + i] : 0;
+		for (k = 0; k < m; k++) {
+			tk = t[(size_t)cc * m + k];
+			if (base)
+				tk -= row_dot(&s->row[k], p, base + (size_t)cc * n);
+			row_axpy(&s->row[k], p, 2 * s->row[k].a * tk, yc);
+		}
+	}
+	band_solve(n, p, s->U, y, 3);
+	if (base)
+		for (i = 0; i < 3 * n; i++)
+			x[i] = base[i] + d[i];
+}
+
 /* Column c of an optional array of columns of n numbers. */
 static double *
 column(double *a, int n, int c)
@@ -643,7 +673,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 		D = calloc((size_t)nh * n, sizeof *D);
 	if (nf)
 		f = calloc(3 * (size_t)n, sizeof *f);
-	tgt = malloc(((size_t)m + 1) * sizeof *tgt);
+	tgt = malloc((3 * (size_t)m + 1) * sizeof *tgt);
 	tt = malloc(((size_t)m + 1) * sizeof *tt);
 	est = calloc(3 * ((size_t)m + 1) * (DM_MAXDEG + 1), sizeof *est);
 	wd = calloc(((size_t)m + 1) * (DM_MAXDEG + 1), sizeof *wd);
@@ -882,31 +912,36 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	for (iter = 0, prev = HUGE_VAL;; iter++) {
 		double change = 0;
 
-		for (cc = 0; cc < 3; cc++) {
+		for (cc = 0; cc < 3; cc++)
 			for (k = 0; k < m; k++) {
 				const struct solve_con *q = &r->con[k];
 				const double *w = wd + (size_t)k * (DM_MAXDEG + 1);
+				double *tk = &tgt[(size_t)cc * m + k];
 				int l;
 
 				if (!rational) {
-					tgt[k] = q->x[cc];
+					*tk = q->x[cc];
 					continue;
 				}
 				if (q->order == 0) {
-					tgt[k] = q->w * q->x[cc];
+					*tk = q->w * q->x[cc];
 					continue;
 				}
-				tgt[k] = w[0] * q->x[cc];
+				*tk = w[0] * q->x[cc];
 				/* bc = binom(order, j), built up along j. */
 				for (j = 0, bc = 1; j < q->order; bc = bc * (q->order - j) / (j + 1), j++) {
 					l = known_at(r, k, j);
-					tgt[k] += bc * w[q->order - j] * (l >= 0 ? r->con[l].x[cc] :
+					*tk += bc * w[q->order - j] * (l >= 0 ? r->con[l].x[cc] :
 					    est[((size_t)k * (DM_MAXDEG + 1) + j) * 3 + cc]);
 				}
 			}
-			coord(&s, column(f, n, cc), tgt, column(o->rest ? Ph0 : NULL, n, cc), tt,
-			    column(D, n, cc), Ph + (size_t)cc * n);
-		}
+		if (!o->exact)
+			penalty3(&s, f, tgt, o->rest ? Ph0 : NULL, D, Ph);
+		else
+			for (cc = 0; cc < 3; cc++)
+				coord(&s, column(f, n, cc), tgt + (size_t)cc * m,
+				    column(o->rest ? Ph0 : NULL, n, cc), tt, column(D, n, cc),
+				    Ph + (size_t)cc * n);
 		r->iterations = iter + 1;
 		if (nu == 0)
 			break;
