@@ -45,16 +45,17 @@ ref_span(int n, int p, double u, const double *U)
  * span ref_span gives, then
  *   N_{i,j} = (u-u_i)/(u_{i+j}-u_i) N_{i,j-1} + (u_{i+j+1}-u)/(u_{i+j+1}-u_{i+1}) N_{i+1,j-1}
  *   N^(k)_{i,j} = j (N^(k-1)_{i,j-1}/(u_{i+j}-u_i) - N^(k-1)_{i+1,j-1}/(u_{i+j+1}-u_{i+1}))
- * with 0/0 := 0.
+ * with 0/0 := 0.  ref_ders_span takes the span s instead: the polynomial
+ * pieces of span s continued to u (at u = U[s+1], the limits from the left).
  */
 #if defined(__GNUC__)
 __attribute__((unused))
 #endif
 static void
-ref_ders(int n, int p, int kmax, double u, const double *U, double *out)
+ref_ders_span(int n, int p, int kmax, double u, const double *U, int s, double *out)
 {
 	static double D[DM_MAXDEG + 1][DM_MAXDEG + 1][REF_MAXKNOTS];
-	int m = n + p, s = ref_span(n, p, u, U), i, j, k;
+	int m = n + p, i, j, k;
 
 	/*
 	 * Every entry read below is written first, but for the derivatives
@@ -77,6 +78,15 @@ ref_ders(int n, int p, int kmax, double u, const double *U, double *out)
 	for (k = 0; k <= kmax; k++)
 		for (i = 0; i < n; i++)
 			out[k * n + i] = D[k][p][i];
+}
+
+#if defined(__GNUC__)
+__attribute__((unused))
+#endif
+static void
+ref_ders(int n, int p, int kmax, double u, const double *U, double *out)
+{
+	ref_ders_span(n, p, kmax, u, U, ref_span(n, p, u, U), out);
 }
 
 enum kind { CLAMPED, UNCLAMPED, REPEATED, MIXED };
