@@ -135,13 +135,18 @@ binomial(int n, int k)
 void
 curve_derivs(const struct dm_curve *c, double t, int d, double *out)
 {
+	t = clamp_domain(c, t);
+	curve_derivs_in_span(c, find_span(c->n, c->p, t, c->U), t, d, out);
+}
+
+void
+curve_derivs_in_span(const struct dm_curve *c, int s, double t, int d, double *out)
+{
 	double ders[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)];
 	double A[(DM_MAXDEG + 1) * 4];	/* homogeneous derivatives (A4.2's Aders, wders) */
 	const double *P;
-	int s, j, k, i, p = c->p;
+	int j, k, i, p = c->p;
 
-	t = clamp_domain(c, t);
-	s = find_span(c->n, p, t, c->U);
 	basis_ders(s, t, p, d, c->U, ders);
 	/* A3.2: C^(k)(t) = sum_j N^(k)_{s-p+j}(t) P_{s-p+j}, in 4D when rational */
 	for (k = 0; k <= d; k++) {

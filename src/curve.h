@@ -45,6 +45,13 @@ void curve_point(const struct dm_curve *c, double t, double out[3]);
  */
 void curve_derivs(const struct dm_curve *c, double t, int d, double *out);
 
+/*
+ * The same, of the polynomial (or rational) piece of span s, p <= s < n:
+ * at a knot t = U[s+1] it gives the left-hand derivatives, which
+ * curve_derivs (taking the span to the right) does not.
+ */
+void curve_derivs_in_span(const struct dm_curve *c, int s, double t, int d, double *out);
+
 /* The weight function w(t) = sum N_i(t) w_i (1 for a non-rational curve). */
 double curve_weight(const struct dm_curve *c, double t);
 

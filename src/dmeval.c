@@ -217,6 +217,41 @@ eval_surface(struct dm_out *o, const struct dm_surface *s, const struct params *
 }
 
 static void
+eval_object(struct dm_out *o, const struct dm_object *ob, const struct params *pa)
+{
+	if (ob->kind == DM_OBJ_CURVE)
+		eval_curve(o, &ob->curve, pa);
+	else
+		eval_surface(o, &ob->surface, pa);
+}
+
+/*
+ * Each object is evaluated once dry, before anything is written: a value
+ * that overflows (a derivative over a tiny span, a point at 1e308) is
+ * reported with the object's line, and standard output stays empty.
+ */
+static int
+check_finite(const struct dm_doc *doc, const struct params *pa, struct dm_err *e)
+{
+	struct dm_out dry;
+	int i, failed;
+
+	for (i = 0; i < doc->nobj; i++) {
+		const struct dm_object *ob = &doc->obj[i];
+		if (out_open_dry(&dry, e) < 0)
+			return -1;
+		eval_object(&dry, ob, pa);
+		failed = dry.failed;
+		out_close(&dry, 0, NULL);
+		if (failed)
+			return dm_errf(e, ob->kind == DM_OBJ_CURVE ? ob->curve.file : ob->surface.file,
+			    ob->kind == DM_OBJ_CURVE ? ob->curve.line : ob->surface.line,
+			    "a computed value overflows a double (not finite)");
+	}
+	return 0;
+}
+
+static void
 parse_n(struct params *pa, const char *arg)
 {
 	const char *comma = strchr(arg, ',');
@@ -303,15 +338,13 @@ main(int argc, char **argv)
 
 	if (dm_read_path(argc ? argv[0] : "-", &doc, &e) < 0 ||
 	    check_params(&pa, &doc, &e) < 0 ||
+	    check_finite(&doc, &pa, &e) < 0 ||
 	    out_open(&o, outpath, &e) < 0)
 		cli_fail(&e);
 	for (i = 0; i < doc.nobj; i++) {
 		if (i)
 			out_str(&o, "\n\n");
-		if (doc.obj[i].kind == DM_OBJ_CURVE)
-			eval_curve(&o, &doc.obj[i].curve, &pa);
-		else
-			eval_surface(&o, &doc.obj[i].surface, &pa);
+		eval_object(&o, &doc.obj[i], &pa);
 	}
 	if (out_close(&o, 1, &e) < 0)
 		cli_fail(&e);

@@ -314,6 +314,20 @@ new_object(struct parser *ps)
 	return o;
 }
 
+/*
+ * The block's control points become the object's, replacing the array the
+ * object was allocated with: a net of 10^6 points is not copied again.
+ */
+static double *
+take_cp(struct parser *ps, double *allocated)
+{
+	double *v = ps->cp.v;
+
+	free(allocated);
+	memset(&ps->cp, 0, sizeof ps->cp);
+	return v;
+}
+
 /* A knot vector given, or the clamped uniform one; checked either way. */
 static int
 finish_knots(struct parser *ps, struct dvec *d, int have, long n, int p,
@@ -356,7 +370,7 @@ end_curve(struct parser *ps)
 	c->rational = ps->ncoord == 4;
 	c->line = ps->block_line;
 	c->file = ps->in.name;
-	memcpy(c->P, ps->cp.v, ps->cp.n * sizeof(double));
+	c->P = take_cp(ps, c->P);
 	if (finish_knots(ps, &ps->knots, ps->have_knots, n, ps->p, "curve", c->U) < 0)
 		return -1;
 	block_reset(ps);
@@ -402,7 +416,7 @@ end_surface(struct parser *ps)
 	s->rational = ps->ncoord == 4;
 	s->line = ps->block_line;
 	s->file = ps->in.name;
-	memcpy(s->P, ps->cp.v, ps->cp.n * sizeof(double));
+	s->P = take_cp(ps, s->P);
 	if (finish_knots(ps, &ps->knots, ps->have_knots, nu, ps->p, "uknots", s->U) < 0 ||
 	    finish_knots(ps, &ps->vknots, ps->have_vknots, nv, ps->q, "vknots", s->V) < 0)
 		return -1;

@@ -2,121 +2,130 @@
  * invert.c - point inversion: the parameter of the curve point closest to a
  * given point (The NURBS Book sec. 6.1).
  *
- * A Newton iteration on f(t) = C'(t) . (C(t) - X) (eq. 6.3) converges to
- * whatever stationary point is near its start, so the start comes from a
- * global coarse search over every knot span, and each Newton step is
- * safeguarded: it is kept inside a bracket that shrinks by the sign of f
- * (the derivative of half the squared distance), with bisection when Newton
- * would leave it.  That keeps the ends of an open curve (where the minimum
- * sits on the domain's boundary with f != 0) and nearly straight pieces
- * (where f' is |C'|^2 and tiny curvature does not matter) robust.
+ * Newton's iteration on f(t) = C'(t) . (C(t) - X) (eq. 6.3) converges to
+ * whatever stationary point is near its start, so the starts come from a
+ * global search: every non-empty knot span is sampled, and on each span
+ * (one smooth polynomial or rational piece, its derivative taken from
+ * that piece even at the span's ends) every pair of neighbouring samples
+ * where f goes from negative to positive brackets a local minimum of the
+ * distance.  Each bracket is refined by Newton's method safeguarded with
+ * bisection, which keeps the iterate inside it (so a step never escapes to
+ * another piece).  The samples themselves are candidates too: a minimum
+ * at a domain end or at a corner of the curve (a knot where C' jumps) has
+ * f != 0 and no bracket, and it is one of them.
  */
 #include <float.h>
 #include <math.h>
 
 #include "basis.h"
 #include "curve.h"
+#include "dmlimits.h"
 
-/* Samples per non-empty knot span in the coarse search. */
-#define SAMPLES_PER_SPAN(p) (2 * (p) + 2)
-/* Candidates of the coarse search refined by Newton. */
-#define NCAND 3
+/* Samples per non-empty knot span: f has at most 2p - 1 roots on a piece. */
+#define SAMPLES_PER_SPAN(p) (4 * (p) + 4)
 
+struct probe {
+	double t, d, f;		/* parameter, distance, f(t) */
+};
+
+/* |r|, scaled so that a point at 1e300 does not overflow the square. */
 static double
-dist2(const double a[3], const double b[3])
+norm3(const double r[3])
 {
-	double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+	double m = fmax(fabs(r[0]), fmax(fabs(r[1]), fabs(r[2])));
 
-	return dx * dx + dy * dy + dz * dz;
+	if (m == 0 || !isfinite(m))
+		return m;
+	return m * sqrt((r[0] / m) * (r[0] / m) + (r[1] / m) * (r[1] / m) +
+	    (r[2] / m) * (r[2] / m));
 }
 
-/* Safeguarded Newton for min |C(t) - x|^2 on [a, b], starting at t. */
-static double
-refine(const struct dm_curve *c, const double x[3], double a, double b, double t)
+static struct probe
+probe(const struct dm_curve *c, int s, double t, const double x[3])
 {
-	double D[9], r[3], f, df, step, tn;
-	int it;
+	double D[6], r[3];
+	struct probe pr;
+	int k;
 
-	for (it = 0; it < 100; it++) {
-		curve_derivs(c, t, 2, D);
-		r[0] = D[0] - x[0];
-		r[1] = D[1] - x[1];
-		r[2] = D[2] - x[2];
-		f = D[3] * r[0] + D[4] * r[1] + D[5] * r[2];
-		df = D[6] * r[0] + D[7] * r[1] + D[8] * r[2] +
-		    D[3] * D[3] + D[4] * D[4] + D[5] * D[5];
-		/* the minimum lies on the side where the distance decreases */
-		if (f > 0)
+	curve_derivs_in_span(c, s, t, 1, D);
+	pr.t = t;
+	pr.f = 0;
+	for (k = 0; k < 3; k++) {
+		r[k] = D[k] - x[k];
+		pr.f += D[3 + k] * r[k];
+	}
+	pr.d = norm3(r);
+	return pr;
+}
+
+/*
+ * Safeguarded Newton on f in [a, b] of span s, f(a) < 0 < f(b): the
+ * bracket shrinks by the sign of f at every iterate; a Newton step that
+ * would leave it, or a non-positive f', is replaced by bisection.
+ */
+static struct probe
+refine(const struct dm_curve *c, int s, const double x[3], double a, double b)
+{
+	struct probe pr;
+	double D[9], r[3], df, t = (a + b) / 2, tn;
+	int it, k;
+
+	/*
+	 * The root of f, not the iterate of least distance, is the answer:
+	 * near a flat minimum the distance is lost in rounding long before f.
+	 */
+	for (it = 0; it < 200; it++) {
+		curve_derivs_in_span(c, s, t, 2, D);
+		pr.t = t;
+		pr.f = df = 0;
+		for (k = 0; k < 3; k++) {
+			r[k] = D[k] - x[k];
+			pr.f += D[3 + k] * r[k];
+			df += D[6 + k] * r[k] + D[3 + k] * D[3 + k];
+		}
+		pr.d = norm3(r);
+		if (pr.f > 0)
 			b = t;
-		else if (f < 0)
+		else if (pr.f < 0)
 			a = t;
 		else
 			break;
-		if (df > 0 && (tn = t - f / df) > a && tn < b)
-			step = tn - t;
-		else
-			step = (f > 0 ? a : b) - t, step /= 2;	/* bisect toward descent */
-		tn = t + step;
-		if (tn == t || fabs(step) <= 4 * DBL_EPSILON * (fabs(t) + fabs(b - a)))
+		tn = t - pr.f / df;
+		if (!(df > 0 && tn > a && tn < b))
+			tn = a + (b - a) / 2;
+		if (tn == t || b - a <= 2 * DBL_EPSILON * fmax(fabs(a), fabs(b)))
 			break;
 		t = tn;
 	}
-	return t;
+	return pr;
 }
 
 double
 curve_invert(const struct dm_curve *c, const double x[3], double *dist)
 {
-	double cand_t[NCAND], cand_d[NCAND], pt[3];
-	double best_t, best_d, t0 = curve_tmin(c), t1 = curve_tmax(c);
-	int ns = SAMPLES_PER_SPAN(c->p), i, k, j, m;
+	struct probe best, prev, cur, r;
+	int ns = SAMPLES_PER_SPAN(c->p), s, j;
 
-	for (k = 0; k < NCAND; k++) {
-		cand_t[k] = t0;
-		cand_d[k] = INFINITY;
-	}
-	/* coarse search: every non-empty span, ends included */
-	for (i = c->p; i < c->n; i++) {
-		double a = c->U[i], b = c->U[i + 1];
+	best.d = INFINITY;
+	best.t = curve_tmin(c);
+	for (s = c->p; s < c->n; s++) {
+		double a = c->U[s], b = c->U[s + 1];
 		if (!(a < b))
 			continue;
+		prev = probe(c, s, a, x);
 		for (j = 0; j <= ns; j++) {
-			double t = j == ns ? b : a + (b - a) * j / ns, d;
-			curve_point(c, t, pt);
-			d = dist2(pt, x);
-			/* keep the NCAND best, sorted */
-			for (k = NCAND; k > 0 && d < cand_d[k - 1]; k--)
-				;
-			if (k < NCAND) {
-				for (m = NCAND - 1; m > k; m--) {
-					cand_t[m] = cand_t[m - 1];
-					cand_d[m] = cand_d[m - 1];
-				}
-				cand_t[k] = t;
-				cand_d[k] = d;
+			cur = j == 0 ? prev : probe(c, s, j == ns ? b : a + (b - a) * j / ns, x);
+			if (cur.d < best.d)
+				best = cur;
+			if (j > 0 && prev.f < 0 && cur.f > 0) {
+				r = refine(c, s, x, prev.t, cur.t);
+				if (r.d <= best.d)	/* a root beats a sample at a tie */
+					best = r;
 			}
-		}
-	}
-	best_t = cand_t[0];
-	best_d = cand_d[0];
-	for (k = 0; k < NCAND; k++) {
-		double h, a, b, t, d;
-		if (!isfinite(cand_d[k]))
-			continue;
-		/* the bracket: one sample step either side, inside the domain */
-		i = find_span(c->n, c->p, cand_t[k], c->U);
-		h = (c->U[i + 1] - c->U[i]) / ns;
-		a = fmax(t0, cand_t[k] - h);
-		b = fmin(t1, cand_t[k] + h);
-		t = refine(c, x, a, b, cand_t[k]);
-		curve_point(c, t, pt);
-		d = dist2(pt, x);
-		if (d < best_d || (d == best_d && t < best_t)) {
-			best_d = d;
-			best_t = t;
+			prev = cur;
 		}
 	}
 	if (dist)
-		*dist = sqrt(best_d);
-	return best_t;
+		*dist = best.d;
+	return best.t;
 }

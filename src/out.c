@@ -22,6 +22,8 @@ write_all(struct dm_out *o, const char *s, size_t n)
 	size_t done = 0;
 	ssize_t w;
 
+	if (o->fd < 0)		/* a dry run */
+		return;
 	while (done < n && !o->failed) {
 		w = write(o->fd, s + done, n - done);
 		if (w < 0) {
@@ -37,6 +39,7 @@ write_all(struct dm_out *o, const char *s, size_t n)
 static void
 out_flush(struct dm_out *o)
 {
+
 	write_all(o, o->buf, o->len);
 	o->len = 0;
 }
@@ -77,6 +80,17 @@ nomem:
 	free(o->path);
 	free(o->buf);
 	return dm_errf(e, path, 0, "out of memory");
+}
+
+int
+out_open_dry(struct dm_out *o, struct dm_err *e)
+{
+	memset(o, 0, sizeof *o);
+	o->fd = -1;
+	o->cap = 4096;
+	if ((o->buf = malloc(o->cap)) == NULL)
+		return dm_errf(e, NULL, 0, "out of memory");
+	return 0;
 }
 
 int
@@ -159,6 +173,8 @@ out_num(struct dm_out *o, double x)
 		}
 		return;
 	}
+	if (o->fd < 0)
+		return;
 	if (o->cap - o->len < NUM_MAXLEN + 1)
 		out_flush(o);
 	o->len += (size_t)num_format(o->buf + o->len, x);

@@ -14,7 +14,7 @@
 #include "err.h"
 
 struct dm_out {
-	int fd;			/* descriptor written to */
+	int fd;			/* descriptor written to, -1 for a dry run */
 	char *buf;
 	size_t len, cap;
 	int failed;		/* a write failed: errno kept in err_no */
@@ -29,6 +29,15 @@ struct dm_out {
  * and renamed over path by out_close(o, 1).
  */
 int out_open(struct dm_out *o, const char *path, struct dm_err *e);
+
+/*
+ * A dry run: everything written is discarded unformatted, and only a
+ * number that is not finite is noted (o->failed).  A tool whose output is
+ * computed while it is written runs its writer once dry, so that an
+ * overflow is reported, with the input's file and line, before a byte
+ * reaches standard output.  Close with out_close(o, 0, NULL).
+ */
+int out_open_dry(struct dm_out *o, struct dm_err *e);
 
 /*
  * Flush and close.  commit = 1: the output is complete; a named file is
