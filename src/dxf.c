@@ -9,6 +9,7 @@
  * versions: the R2000 parts (handles, owners, subclass markers) are
  * written only when d->r2000 is set.
  */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -29,6 +30,8 @@ struct ptbuf {
 static int
 pt_push(struct ptbuf *b, const double x[3], struct dm_err *e)
 {
+	if (!isfinite(x[0]) || !isfinite(x[1]) || !isfinite(x[2]))
+		return dm_errf(e, NULL, 0, "a sampled point overflows a double (not finite)");
 	if (*b->budget <= 0)
 		return dm_errf(e, NULL, 0,
 		    "drawing needs more than %ld sampled points: ask for fewer (a smaller -n, a larger -e)",
@@ -577,12 +580,12 @@ write_tables(struct w *w)
 	double ctr[3], size = 0;
 	int k, r2000 = d->r2000;
 
+	/* halves first: extents near DBL_MAX must not overflow the view */
 	for (k = 0; k < 3; k++) {
-		ctr[k] = (d->lo[k] + d->hi[k]) / 2;
-		size = fmax(size, d->hi[k] - d->lo[k]);
+		ctr[k] = d->lo[k] / 2 + d->hi[k] / 2;
+		size = fmax(size, d->hi[k] / 2 - d->lo[k] / 2);
 	}
-	if (!(size > 0))
-		size = 1;
+	size = size > 0 ? fmin(2.5 * size, DBL_MAX) : 1.25;
 	section(w, "TABLES");
 
 	/* the active viewport: a plan view of the extents, centred on them */
@@ -598,7 +601,7 @@ write_tables(struct w *w)
 	g_num(w, 26, 0);
 	g_num(w, 36, 1);
 	g_pt(w, 17, ctr);
-	g_num(w, 40, 1.25 * size);
+	g_num(w, 40, size);
 	g_num(w, 41, 1.5);
 	g_num(w, 42, 50);
 	g_num(w, 43, 0);

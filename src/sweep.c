@@ -1,6 +1,7 @@
 /*
  * sweep.c - a surface swept from a profile curve keeps the profile in u.
  */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -30,6 +31,18 @@ sweep_alloc(const struct dm_curve *c, int nv, int q, int rational,
 	return 0;
 }
 
+/* A sweep of coordinates near DBL_MAX can overflow; dm(5) has no inf. */
+static int
+net_finite(const struct dm_surface *s)
+{
+	size_t i, n = 4 * (size_t)s->nu * (size_t)s->nv;
+
+	for (i = 0; i < n; i++)
+		if (!isfinite(s->P[i]))
+			return 0;
+	return 1;
+}
+
 int
 sweep_doc(const struct dm_doc *doc, sweep_fn fn, const void *arg,
     struct dm_surface **out, int *nout, struct dm_err *e)
@@ -54,6 +67,11 @@ sweep_doc(const struct dm_doc *doc, sweep_fn fn, const void *arg,
 			return -1;
 		}
 		n++;
+		if (!net_finite(&s[n - 1])) {
+			sweep_free(s, n);
+			return dm_errf(e, ob->curve.file, ob->curve.line,
+			    "the swept surface overflows a double (not finite)");
+		}
 	}
 	*out = s;
 	*nout = n;

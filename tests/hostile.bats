@@ -141,6 +141,7 @@ every_case() {
 }
 
 @test "hostile: the known failures of tests/bad/EXPECT still fail (remove a mark when fixed)" {
+	grep -q "$(printf '\t')known: " tests/bad/EXPECT || skip "no case is marked known"
 	every_case known
 }
 
