@@ -53,15 +53,17 @@ make_curve(struct dm_curve *c, int n, int p, const double *U, const double *P, i
  * relative to: S_k = (sum_i |N^(k)_i w_i| (|P_i| + 1)
  * + sum_{i=1..k} binom(k,i) (sum_j |N^(i)_j w_j|) S_{k-i}) / w, the
  * recursion above in absolute values; *w the weight function w(t).
+ * ref_curve_span evaluates the pieces of span s (at its right end, the
+ * limits from the left).
  */
 static void
-ref_curve(const struct dm_curve *c, double t, int kmax, double *out, double *scale,
+ref_curve_span(const struct dm_curve *c, int s, double t, int kmax, double *out, double *scale,
     double *w)
 {
-	double A[(DM_MAXDEG + 1) * 4], absw[DM_MAXDEG + 1];
+	double A[(DM_MAXDEG + 1) * 4] = { 0 }, absw[DM_MAXDEG + 1];
 	int n = c->n, k, i, j;
 
-	ref_ders(n, c->p, kmax, t, c->U, R);
+	ref_ders_span(n, c->p, kmax, t, c->U, s, R);
 	for (k = 0; k <= kmax; k++) {
 		double *a = A + 4 * k;
 
@@ -97,6 +99,14 @@ ref_curve(const struct dm_curve *c, double t, int kmax, double *out, double *sca
 		}
 	}
 	*w = A[3];
+}
+
+/* The same on the span ref_span picks for t. */
+static void
+ref_curve(const struct dm_curve *c, double t, int kmax, double *out, double *scale,
+    double *w)
+{
+	ref_curve_span(c, ref_span(c->n, c->p, t, c->U), t, kmax, out, scale, w);
 }
 
 static void
@@ -492,6 +502,67 @@ test_copy(void)
 	ok(curve_alloc(&a, 10, DM_MAXDEG + 1, &e) == -1 && curve_alloc(&a, 0, 2, &e) == -1 &&
 	    curve_alloc(&a, DM_MAXCP + 1, 2, &e) == -1,
 	    "curve_alloc refuses a degree above the limit, no points, too many points");
+}
+
+/*
+ * curve_derivs_in_span: the piece of span s, so at its right end the
+ * derivatives from the left, against the reference forced to span s; at
+ * a C0 corner of a polyline, the incoming and outgoing edges; inside the
+ * span, the same numbers as curve_derivs.
+ */
+static void
+test_derivs_in_span(void)
+{
+	static double U[REF_MAXKNOTS], P[4 * REF_MAXKNOTS];
+	static const double LU[] = { 0, 0, 1, 1.01, 1.01 };
+	static const double LP[] = { 0, 0, 0, 1, 10, 0, 0, 1, 10, 0.1, 0, 1 };
+	double D[3 * (DM_MAXDEG + 1)], E[3 * (DM_MAXDEG + 1)], W[3 * (DM_MAXDEG + 1)];
+	double scale[DM_MAXDEG + 1], w, worst = 0;
+	struct dm_curve c;
+	int rational, t, s, k, p, n, same = 1;
+
+	for (rational = 0; rational <= 1; rational++)
+		for (t = 0; t < 40; t++) {
+			p = rnd_int(1, 7);
+			n = p + 1 + rnd_int(0, 15);
+			make_knots(t % 2 ? REPEATED : MIXED, n, p, U);
+			random_points(P, n, rational);
+			make_curve(&c, n, p, U, P, rational);
+			for (s = p; s < n; s++) {
+				double ends[2], u;
+				int e;
+
+				if (!(U[s] < U[s + 1]))
+					continue;
+				ends[0] = U[s];
+				ends[1] = U[s + 1];
+				for (e = 0; e < 2; e++) {
+					curve_derivs_in_span(&c, s, ends[e], p + 1, D);
+					ref_curve_span(&c, s, ends[e], p + 1, W, scale, &w);
+					for (k = 0; k <= p + 1; k++)
+						if (dist3(D + 3 * k, W + 3 * k) / scale[k] > worst)
+							worst = dist3(D + 3 * k, W + 3 * k) / scale[k];
+				}
+				u = U[s] + (U[s + 1] - U[s]) * rnd_in(0.01, 0.99);
+				curve_derivs_in_span(&c, s, u, p, D);
+				curve_derivs(&c, u, p, E);
+				if (memcmp(D, E, sizeof(double) * 3 * (size_t)(p + 1)) != 0)
+					same = 0;
+			}
+			curve_free(&c);
+		}
+	ok(worst <= 16 * (DM_MAXDEG + 1) * EPS,
+	    "curve_derivs_in_span: both ends of every span, orders 0..p+1, vs the reference on that span (rel err %.2g)",
+	    worst);
+	ok(same, "curve_derivs_in_span: inside a span, the numbers of curve_derivs");
+	make_curve(&c, 3, 1, LU, LP, 0);
+	curve_derivs_in_span(&c, 1, 1.0, 1, D);
+	curve_derivs_in_span(&c, 2, 1.0, 1, E);
+	ok(D[0] == 10 && D[1] == 0 && D[3] == 10 && D[4] == 0 && E[0] == 10 && E[1] == 0 && E[3] == 0 &&
+	    fabs(E[4] - 10) <= 1e-12,
+	    "curve_derivs_in_span at the polyline's corner t = 1: C' = (10, 0) coming in, (0, 10) going out (got (%.17g, %.17g), (%.17g, %.17g))",
+	    D[3], D[4], E[3], E[4]);
+	curve_free(&c);
 }
 
 /*
@@ -940,6 +1011,7 @@ main(void)
 	test_bezier();
 	test_reference();
 	test_central_differences();
+	test_derivs_in_span();
 	test_copy();
 	test_invert_circle();
 	test_invert_open();
