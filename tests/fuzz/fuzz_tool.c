@@ -316,11 +316,13 @@ LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
 	if (size == 0)
 		return 0;
 	set = data[0] % nsets;
+	/* a failure here is the driver's, not the tool's: say so */
 	if ((f = fopen(inpath, "w")) == NULL ||
-	    fwrite(data + 1, 1, size - 1, f) != size - 1 || fclose(f) != 0)
+	    fwrite(data + 1, 1, size - 1, f) != size - 1 || fclose(f) != 0 ||
+	    (usestdin[set] && freopen(inpath, "r", stdin) == NULL)) {
+		perror("fuzz_tool: writing the input file");
 		abort();
-	if (usestdin[set] && freopen(inpath, "r", stdin) == NULL)
-		abort();
+	}
 	/* getopt permutes argv and tools may write into arguments: fresh copies */
 	memset(argv, 0, sizeof argv);
 	for (i = 0; i < nargs[set]; i++)
