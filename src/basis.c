@@ -63,6 +63,18 @@ knots_clamped_uniform(int n, int p, double *U)
 		U[p + i] = (double)i / spans;
 }
 
+double
+binomial(int n, int k)
+{
+	double b = 1;
+	int i;
+
+	/* each partial product is itself a binomial coefficient: exact */
+	for (i = 1; i <= k; i++)
+		b = b * (n - k + i) / i;
+	return b;
+}
+
 int
 find_span(int n, int p, double u, const double *U)
 {

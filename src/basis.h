@@ -23,6 +23,12 @@ int knots_check(int n, int p, const double *U, struct dm_err *e,
 void knots_clamped_uniform(int n, int p, double *U);
 
 /*
+ * The binomial coefficient n over k, exact in a double for n <= DM_MAXDEG
+ * (the rational derivative formulas, eqs. 4.8 and 4.20, need it).
+ */
+double binomial(int n, int k);
+
+/*
  * A2.1: the span index s, p <= s <= n - 1, with U[s] <= u < U[s+1] and
  * U[s] < U[s+1].  u at or past U[n] gives the last non-empty span, u at or
  * before U[p] the first, so the ends of the domain are always evaluable.

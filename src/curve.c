@@ -120,18 +120,6 @@ curve_weight(const struct dm_curve *c, double t)
 	return w;
 }
 
-/* Binomial coefficient, exact in a double for k <= n <= DM_MAXDEG. */
-static double
-binomial(int n, int k)
-{
-	double b = 1;
-	int i;
-
-	for (i = 1; i <= k; i++)
-		b = b * (n - k + i) / i;
-	return b;
-}
-
 void
 curve_derivs(const struct dm_curve *c, double t, int d, double *out)
 {

@@ -57,17 +57,6 @@ surface_point(const struct dm_surface *s, double u, double v, double out[3])
 	surface_derivs(s, u, v, 0, out);
 }
 
-static double
-binomial(int n, int k)
-{
-	double b = 1;
-	int i;
-
-	for (i = 1; i <= k; i++)
-		b = b * (n - k + i) / i;
-	return b;
-}
-
 #define IDX(k, l) (((k) + (l)) * ((k) + (l) + 1) / 2 + (l))
 
 void
