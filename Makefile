@@ -39,11 +39,12 @@ $(BIN)/%: $(B)/%.o $(LIB)
 $(B)/test_%: tests/unit/test_%.c $(LIB) $(HDR)
 	$(CC) $(CPPFLAGS) -iquote tests/unit $(CFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS)
 
-# The test suite: C unit tests, then the bats tests of the tools.
+# The test suite: C unit tests, then the bats tests of the tools; both
+# run even when the first fails, so one report shows every failure.
 check: all $(UNITS)
-	@sh tests/run-units $(UNITS)
 	@sh tests/need-bats
-	BIN=$(CURDIR)/$(BIN) bats tests
+	@st=0; sh tests/run-units $(UNITS) || st=1; \
+	BIN=$(CURDIR)/$(BIN) bats tests || st=1; exit $$st
 
 install: all
 	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man5
