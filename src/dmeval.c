@@ -1,6 +1,8 @@
 /*
  * dmeval - evaluate curves and surfaces as plain columns.
  */
+#include <float.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -226,6 +228,29 @@ eval_object(struct dm_out *o, const struct dm_object *ob, const struct params *p
 }
 
 /*
+ * Points cannot overflow when max |P| * max w is well inside a double: a
+ * curve or surface point is a convex combination of its control points,
+ * and the homogeneous sums (w x, w) of A4.1 and A4.3 are bounded by
+ * max w * max |P| and max w.  The dry run below is then not needed.
+ */
+static int
+points_bounded(const struct dm_object *ob)
+{
+	const double *P = ob->kind == DM_OBJ_CURVE ? ob->curve.P : ob->surface.P;
+	size_t i, n = ob->kind == DM_OBJ_CURVE ? (size_t)ob->curve.n :
+	    (size_t)ob->surface.nu * (size_t)ob->surface.nv;
+	double maxp = 0, maxw = 0;
+	int k;
+
+	for (i = 0; i < n; i++, P += 4) {
+		for (k = 0; k < 3; k++)
+			maxp = fmax(maxp, fabs(P[k]));
+		maxw = fmax(maxw, P[3]);
+	}
+	return maxw * maxp <= DBL_MAX / 16 && maxw <= DBL_MAX / 16;
+}
+
+/*
  * Each object is evaluated once dry, before anything is written: a value
  * that overflows (a derivative over a tiny span, a point at 1e308) is
  * reported with the object's line, and standard output stays empty.
@@ -238,6 +263,8 @@ check_finite(const struct dm_doc *doc, const struct params *pa, struct dm_err *e
 
 	for (i = 0; i < doc->nobj; i++) {
 		const struct dm_object *ob = &doc->obj[i];
+		if (pa->d == 0 && pa->np == 0 && points_bounded(ob))
+			continue;
 		if (out_open_dry(&dry, e) < 0)
 			return -1;
 		eval_object(&dry, ob, pa);
