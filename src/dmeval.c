@@ -304,7 +304,7 @@ parse_n(struct params *pa, const char *arg)
 int
 main(int argc, char **argv)
 {
-	static struct params pa;
+	static struct params pa;	/* 200 KiB of -t and -p: off the stack */
 	struct dm_doc doc;
 	struct dm_err e;
 	struct dm_out o;
@@ -313,6 +313,7 @@ main(int argc, char **argv)
 	int ch, i;
 
 	cli_init("dmeval");
+	memset(&pa, 0, sizeof pa);	/* main may run again (the fuzz driver) */
 	pa.n = 101;
 	pa.nu = pa.nv = 101;
 	while ((ch = getopt(argc, argv, "d:f:hn:o:p:t:u")) != -1) {
