@@ -160,6 +160,8 @@ main(int argc, char *argv[])
 			break;
 		}
 		case 'h':
+			cli_help(usage_text);
+			break;
 		default:
 			usage(NULL, NULL);
 		}

@@ -57,6 +57,8 @@ main(int argc, char *argv[])
 			outpath = optarg;
 			break;
 		case 'h':
+			cli_help(usage_text);
+			break;
 		default:
 			usage(NULL, NULL);
 		}

@@ -221,7 +221,8 @@ setup() {
 	expect_usage "$BIN/dmsolve" -W 3 "$D/ex1"
 	expect_usage "$BIN/dmsolve" -W 0=1 "$D/ex1"
 	expect_usage "$BIN/dmsolve" -W 1=-1 "$D/ex1"
-	expect_usage "$BIN/dmsolve" -h
+	run "$BIN/dmsolve" -h
+	[ "$status" -eq 0 ] && [[ $output == "usage: dmsolve "* ]]
 }
 
 @test "a failure in the second curve writes nothing; -o keeps the old file" {

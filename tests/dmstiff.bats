@@ -130,7 +130,8 @@ setup() {
 	expect_usage "$BIN/dmstiff" -d -e "$T/ex1.dm"
 	expect_usage "$BIN/dmstiff" -a -1 "$T/ex1.dm"
 	expect_usage "$BIN/dmstiff" -b x "$T/ex1.dm"
-	expect_usage "$BIN/dmstiff" -h
+	run "$BIN/dmstiff" -h
+	[ "$status" -eq 0 ] && [[ $output == "usage: dmstiff "* ]]
 }
 
 @test "dmstiff: bad input is exit 1, one line naming file and line, nothing on stdout" {
