@@ -126,6 +126,24 @@ refine(const struct dm_curve *c, double t0, const double p0[3], double t1,
 	return pt_push(b, p1, e);
 }
 
+/* The largest extent of the control polygon, in halves so as not to overflow. */
+static double
+curve_size(const struct dm_curve *c)
+{
+	double lo, hi, size = 0;
+	int i, k;
+
+	for (k = 0; k < 3; k++) {
+		lo = hi = c->P[k];
+		for (i = 1; i < c->n; i++) {
+			lo = fmin(lo, c->P[4 * i + k]);
+			hi = fmax(hi, c->P[4 * i + k]);
+		}
+		size = fmax(size, hi / 2 - lo / 2);
+	}
+	return fmin(2 * size, DBL_MAX);
+}
+
 static int
 sample_curve(const struct dm_curve *c, const struct dxf_opts *opt,
     struct ptbuf *b, struct dm_err *e)
@@ -135,6 +153,15 @@ sample_curve(const struct dm_curve *c, const struct dxf_opts *opt,
 	/* first pieces per span before refining: one per degree */
 	long per = opt->tol > 0 ? c->p : opt->ncurve;
 
+	/*
+	 * A chord height below 1e-10 of the curve's size asks for points
+	 * past what doubles resolve (a full circle would already need 2e5):
+	 * refused at once rather than after sampling up to the budget.
+	 */
+	if (opt->tol > 0 && opt->tol < 1e-10 * curve_size(c))
+		return dm_errf(e, NULL, 0,
+		    "-e %g is below 1e-10 of the curve's size %g: use a larger tolerance",
+		    opt->tol, curve_size(c));
 	if (span_params(c->U, c->n, c->p, per, *b->budget, &t, &nt, e) < 0)
 		return -1;
 	curve_point(c, t[0], x);

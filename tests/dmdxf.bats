@@ -256,7 +256,10 @@ EOF"
 	run "$BIN/dmdxf" -f -n 100,100 "$T/surf.dm"
 	[ "$status" -eq 0 ]
 	expect_bad_input "dmdxf: $T/surf.dm:2: " "sampled points" "$BIN/dmdxf" -f -n 1000000 "$T/surf.dm"
-	expect_bad_input "dmdxf: $S/ring.dm:3: drawing needs more than 2000000 sampled points" "-e" \
+	expect_bad_input "dmdxf: $S/ring.dm:3: 4 knot spans of 1000000 points each exceed 2000000 sampled points" "-n" \
+	    "$BIN/dmdxf" -n 1000000 "$S/ring.dm"
+	# a chord height doubles cannot resolve is refused before any sampling
+	expect_bad_input "dmdxf: $S/ring.dm:3: -e 1e-300 is below 1e-10 of the curve's size 6" "" \
 	    "$BIN/dmdxf" -e 1e-300 "$S/ring.dm"
 	printf 'curve\ndegree 1\ncp 0 0 0\ncp 1 0 0 2\nend\n' > "$T/bad.dm"
 	expect_bad_input "dmdxf: $T/bad.dm:4: " "" "$BIN/dmdxf" "$T/bad.dm"
