@@ -27,6 +27,7 @@ struct params {
 	const char *file;	/* -f */
 	double *fv[3];		/* -f values read for dimension 1 and 2 */
 	long *fl[3], fn[3];
+	int fdone[3];		/* the file was read for that dimension */
 	double proj[MAXOPT][3];	/* -p */
 	int np;
 	int d;			/* -d */
@@ -53,10 +54,10 @@ lerp_param(double a, double b, long i, long n)
 static int
 file_params(struct params *pa, int dim, struct dm_err *e)
 {
-	if (pa->fv[dim] == NULL && pa->fn[dim] == 0 &&
-	    dm_read_params(pa->file, dim, &pa->fv[dim], &pa->fl[dim], &pa->fn[dim], e) < 0)
-		return -1;
-	return 0;
+	if (pa->fdone[dim])
+		return 0;
+	pa->fdone[dim] = 1;
+	return dm_read_params(pa->file, dim, &pa->fv[dim], &pa->fl[dim], &pa->fn[dim], e);
 }
 
 static int

@@ -18,7 +18,7 @@ best() {	# best of 3 wall-clock runs of "$@", in seconds
 	b=""
 	for r in 1 2 3; do
 		t0=$(now); "$@" > /dev/null; t1=$(now)
-		b=$(echo "$t0 $t1 $b" | awk '{ d = $2 - $1; if ($3 == "" || d < $3) d = d; else d = $3; printf "%.4f", d }')
+		b=$(echo "$t0 $t1 $b" | awk '{ d = $2 - $1; printf "%.4f", ($3 == "" || d < $3) ? d : $3 }')
 	done
 	echo "$b"
 }
