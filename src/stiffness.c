@@ -56,31 +56,41 @@ inv_gap(const double *U, int hi, int lo)
 	return d > 0 ? 1 / d : 0;
 }
 
+/* The terms of the element integrand: mass, stretching, bending. */
+enum { MASS = 1, STRETCH = 2, BEND = 4 };
+
+/* Room for the m = p + 1 values of a span at each of up to p + 1 points. */
+#define TABLE	((DM_MAXDEG + 1) * (DM_MAXDEG + 1))
+
 /*
  * The derivatives come from the lower-degree functions (NURBS Book eq.
  * 2.7): N'_{i,p} = p (N_{i,p-1} / (U_{i+p} - U_i) - N_{i+1,p-1} /
  * (U_{i+p+1} - U_{i+1})), applied once for N' and twice for N''.  With the
  * knot gaps of a span worked out once, each Gauss point costs the A2.2
  * recurrences of degrees p - 1 and p - 2, cheaper than A2.3 at degree p.
+ *
+ * A span's values at all its Gauss points are tabulated first (row q,
+ * N*[q m + j]); each element entry is then one sum over q kept in a
+ * register.  Only the terms in use are summed: a term left out is exactly
+ * 0, so the doubles added, and their order, are those of the full sum.
  */
 void
 stiffness_add(int n, int p, const double *U, double alpha, double beta,
     double gamma, double *K)
 {
 	double gx[DM_MAXDEG + 1], gw[DM_MAXDEG + 1];
-	double E[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)];
 	double c[DM_MAXDEG + 2], d[DM_MAXDEG + 2];
 	double L[DM_MAXDEG + 3], M[DM_MAXDEG + 3], D1[DM_MAXDEG + 3];
-	double N0[DM_MAXDEG + 1], N1[DM_MAXDEG + 1], N2[DM_MAXDEG + 1];
-	double A0[DM_MAXDEG + 1], A1[DM_MAXDEG + 1], A2[DM_MAXDEG + 1];
-	double a, b, h, u, wt, *Krow, *Erow;
+	double N0[TABLE], N1[TABLE], N2[TABLE], A0[TABLE], A1[TABLE], A2[TABLE];
+	double a, b, h, u, wt, e, *Krow, *n1, *n2;
 	int g, s, q, i, j, m = p + 1;
 	int bend = beta != 0 && p >= 2, mass = gamma != 0;
+	int terms = (mass ? MASS : 0) | (alpha != 0 ? STRETCH : 0) | (bend ? BEND : 0);
 
 	g = mass ? p + 1 : p;
 	gauss_legendre(g, gx, gw);
-	for (j = 0; j < m; j++)
-		N0[j] = N2[j] = 0;
+	for (i = 0; i < g * m; i++)
+		N0[i] = N1[i] = N2[i] = A0[i] = A1[i] = A2[i] = 0;
 	for (j = 0; j < DM_MAXDEG + 3; j++)
 		L[j] = M[j] = D1[j] = 0;
 	for (s = p; s < n; s++) {
@@ -98,40 +108,51 @@ stiffness_add(int n, int p, const double *U, double alpha, double beta,
 			c[j] = j >= 1 && j <= p ? inv_gap(U, s + j, s - p + j) : 0;
 			d[j] = bend && j >= 2 && j <= p ? inv_gap(U, s + j - 1, s - p + j) : 0;
 		}
-		for (i = 0; i < m * m; i++)
-			E[i] = 0;
 		for (q = 0; q < g; q++) {
 			u = a + h * (gx[q] + 1);
 			wt = h * gw[q];
+			n1 = N1 + q * m;
+			n2 = N2 + q * m;
 			/* L[j] = N_{s-p+j,p-1}, nonzero for j = 1..p. */
 			basis_funs(s, u, p - 1, U, L + 1);
 			for (j = 0; j < m; j++)
-				N1[j] = p * (c[j] * L[j] - c[j + 1] * L[j + 1]);
+				n1[j] = p * (c[j] * L[j] - c[j + 1] * L[j + 1]);
 			if (bend) {
 				/* M[j] = N_{s-p+j,p-2}, nonzero for j = 2..p. */
 				basis_funs(s, u, p - 2, U, M + 2);
 				for (j = 1; j <= p; j++)
 					D1[j] = (p - 1) * (d[j] * M[j] - d[j + 1] * M[j + 1]);
 				for (j = 0; j < m; j++)
-					N2[j] = p * (c[j] * D1[j] - c[j + 1] * D1[j + 1]);
+					n2[j] = p * (c[j] * D1[j] - c[j + 1] * D1[j + 1]);
 			}
 			if (mass)
-				basis_funs(s, u, p, U, N0);
-			for (i = 0; i < m; i++) {
-				A0[i] = wt * gamma * N0[i];
-				A1[i] = wt * alpha * N1[i];
-				A2[i] = wt * beta * N2[i];
-			}
-			for (i = 0; i < m; i++) {
-				Erow = E + i * m;
-				for (j = i; j < m; j++)
-					Erow[j] += A0[i] * N0[j] + A1[i] * N1[j] + A2[i] * N2[j];
+				basis_funs(s, u, p, U, N0 + q * m);
+			for (j = 0; j < m; j++) {
+				A0[q * m + j] = wt * gamma * N0[q * m + j];
+				A1[q * m + j] = wt * alpha * n1[j];
+				A2[q * m + j] = wt * beta * n2[j];
 			}
 		}
 		for (i = 0; i < m; i++) {
 			Krow = K + (size_t)(s - p + i) * (size_t)m;
-			for (j = i; j < m; j++)
-				Krow[j - i] += E[i * m + j];
+			for (j = i; j < m; j++) {
+				e = 0;
+				switch (terms) {
+				case STRETCH:
+					for (q = 0; q < g * m; q += m)
+						e += A1[q + i] * N1[q + j];
+					break;
+				case STRETCH | BEND:
+					for (q = 0; q < g * m; q += m)
+						e += A1[q + i] * N1[q + j] + A2[q + i] * N2[q + j];
+					break;
+				default:
+					for (q = 0; q < g * m; q += m)
+						e += A0[q + i] * N0[q + j] + A1[q + i] * N1[q + j] +
+						    A2[q + i] * N2[q + j];
+				}
+				Krow[j - i] += e;
+			}
 		}
 	}
 }
