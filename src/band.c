@@ -6,12 +6,6 @@
 
 #include "band.h"
 
-/*
- * Rounds of Hager's iteration: Higham reports convergence almost always
- * within 2 (each costs two solves); the alternating vector covers the rest.
- */
-#define CONDEST_ITER	2
-
 #define AT(a, p, i, k)	((a)[(size_t)(i) * (size_t)((p) + 1) + (size_t)(k)])
 
 double
@@ -113,15 +107,19 @@ band_cholesky(int n, int p, double *a, int *bad)
 	return 0;
 }
 
+/*
+ * Solve U^T U x = b for one right-hand side whose entries before first
+ * are zero: the forward pass leaves them zero, so it starts at first.
+ */
 static void
-solve_one(int n, int p, const double *u, double *x)
+solve_from(int n, int p, const double *u, double *x, size_t first)
 {
 	size_t i, k, k0, np = (size_t)n, pp = (size_t)p;
 	const double *row;
 	double s;
 
 	/* U^T y = b, forward: column i of U above the diagonal. */
-	for (i = 0; i < np; i++) {
+	for (i = first; i < np; i++) {
 		k0 = i < pp ? 0 : i - pp;
 		s = x[i];
 		for (k = k0; k < i; k++)
@@ -147,7 +145,7 @@ band_solve(int n, int p, const double *u, double *b, int nrhs)
 	int r;
 
 	if (nrhs == 1) {
-		solve_one(n, p, u, b);
+		solve_from(n, p, u, b, 0);
 		return;
 	}
 	/*
@@ -179,67 +177,63 @@ band_solve(int n, int p, const double *u, double *b, int nrhs)
 	}
 }
 
+/*
+ * Higham alg. 15.4 for |A^-1|_1 (A^-T = A^-1, A is symmetric), stopped
+ * after two rounds, where Higham finds it has almost always converged:
+ *	y = A^-1 (1/n, ..., 1/n), z = A^-1 sign(y), j = argmax |z_j|,
+ *	y' = A^-1 e_j; the estimate is the larger of |y|_1 and |y'|_1.
+ * Round 2's sign test and its solve for z' could only lead to a third
+ * round, so neither is made.  The alternating vector
+ * b_i = (-1)^i (1 + i / (n - 1)) guards against the estimator's blind
+ * spots; it rides in the first solve, which costs little more with two
+ * right-hand sides than with one (a pass is bound by the latency of the
+ * recurrence, not by its arithmetic), and e_j's forward pass starts at j.
+ * Three passes where the textbook order makes five.
+ */
+double
+band_inv_norm1(int n, int p, const double *u, double *work)
+{
+	double *y = work, *v = work + n, *z = work + 2 * (size_t)n;
+	double est, est2, alt, zmax;
+	int i, jmax;
+
+	if (n == 0)
+		return 0;
+	for (i = 0; i < n; i++) {
+		y[i] = 1.0 / n;
+		v[i] = (i % 2 ? -1 : 1) * (1 + (n > 1 ? (double)i / (n - 1) : 0));
+	}
+	band_solve(n, p, u, y, 2);
+	est = alt = 0;
+	for (i = 0; i < n; i++) {
+		est += fabs(y[i]);
+		alt += fabs(v[i]);
+		z[i] = y[i] >= 0 ? 1 : -1;
+	}
+	alt = 2 * alt / (3.0 * n);
+	solve_from(n, p, u, z, 0);
+	jmax = 0;
+	zmax = -1;
+	for (i = 0; i < n; i++)
+		if (fabs(z[i]) > zmax) {
+			zmax = fabs(z[i]);
+			jmax = i;
+		}
+	for (i = 0; i < n; i++)
+		y[i] = i == jmax ? 1 : 0;
+	solve_from(n, p, u, y, (size_t)jmax);
+	est2 = 0;
+	for (i = 0; i < n; i++)
+		est2 += fabs(y[i]);
+	if (est2 > est)
+		est = est2;
+	if (alt > est)
+		est = alt;
+	return est;
+}
+
 double
 band_condest(int n, int p, const double *a, const double *u, double *work)
 {
-	double *y = work, *z = work + n, *sgn = work + 2 * (size_t)n;
-	double est = 0, old = 0, alt, zx, zmax;
-	int i, iter, jmax, unit = -1, same;
-
-	if (n == 0)
-		return 1;
-	/* Higham alg. 15.4 for |A^-1|_1; A^-T = A^-1 as A is symmetric. */
-	for (i = 0; i < n; i++)
-		y[i] = 1.0 / n;
-	for (iter = 0; iter < CONDEST_ITER; iter++) {
-		solve_one(n, p, u, y);
-		est = 0;
-		for (i = 0; i < n; i++)
-			est += fabs(y[i]);
-		/* Stop when the sign pattern repeats or the estimate stalls. */
-		if (iter > 0) {
-			same = 1;
-			for (i = 0; i < n && same; i++)
-				if ((y[i] >= 0 ? 1 : -1) != sgn[i])
-					same = 0;
-			if (same || est <= old) {
-				if (est < old)
-					est = old;
-				break;
-			}
-		}
-		for (i = 0; i < n; i++)
-			z[i] = sgn[i] = y[i] >= 0 ? 1 : -1;
-		old = est;
-		solve_one(n, p, u, z);
-		jmax = 0;
-		zmax = -1;
-		for (i = 0; i < n; i++)
-			if (fabs(z[i]) > zmax) {
-				zmax = fabs(z[i]);
-				jmax = i;
-			}
-		if (unit < 0) {
-			zx = 0;
-			for (i = 0; i < n; i++)
-				zx += z[i] / n;
-		} else
-			zx = z[unit];
-		if (iter > 0 && zmax <= zx)
-			break;
-		unit = jmax;
-		for (i = 0; i < n; i++)
-			y[i] = i == jmax ? 1 : 0;
-	}
-	/* The alternating vector guards against the estimator's blind spots. */
-	for (i = 0; i < n; i++)
-		y[i] = (i % 2 ? -1 : 1) * (1 + (n > 1 ? (double)i / (n - 1) : 0));
-	solve_one(n, p, u, y);
-	alt = 0;
-	for (i = 0; i < n; i++)
-		alt += fabs(y[i]);
-	alt = 2 * alt / (3.0 * n);
-	if (alt > est)
-		est = alt;
-	return est * band_norm1(n, p, a);
+	return n == 0 ? 1 : band_inv_norm1(n, p, u, work) * band_norm1(n, p, a);
 }

@@ -40,13 +40,14 @@ int band_cholesky(int n, int p, double *a, int *bad);
 void band_solve(int n, int p, const double *u, double *b, int nrhs);
 
 /*
- * An estimate of the 1-norm condition number |A|_1 |A^-1|_1 from the
- * factor: Hager's method as refined by Higham (Higham, Accuracy and
- * Stability of Numerical Algorithms, 2nd ed., alg. 15.4, with the extra
- * alternating-sign vector), a handful of banded solves: O(n p).  It is a
- * lower bound that is almost always within a factor 3 of the truth.
- * work: 3 n doubles.
+ * An estimate of |A^-1|_1 from the factor U: Hager's method as refined by
+ * Higham (Higham, Accuracy and Stability of Numerical Algorithms, 2nd ed.,
+ * alg. 15.4, with the extra alternating-sign vector), three banded solves:
+ * O(n p).  It is a lower bound that is almost always within a factor 3 of
+ * the truth.  work: 3 n doubles.
  */
+double band_inv_norm1(int n, int p, const double *u, double *work);
+/* The 1-norm condition number |A|_1 |A^-1|_1, estimated as above. */
 double band_condest(int n, int p, const double *a, const double *u, double *work);
 
 #endif
