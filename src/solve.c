@@ -35,7 +35,7 @@ struct row {
 struct sys {
 	int n, p, m, exact;
 	double *H;		/* K (+ gamma M) + 2 sum c B^T B, upper band */
-	double *U;		/* its Cholesky factor */
+	double *U;		/* its Cholesky factor; the penalty method's is H itself */
 	double *work;		/* exact mode: 2 n */
 	double *g;		/* exact mode: n */
 	double *y;		/* exact mode: n */
@@ -66,7 +66,7 @@ row_axpy(const struct row *r, int p, double s, double *y)
 
 /*
  * H += 2 sum c_k B_k^T B_k, with c_k = rho_k (use_a 0), or a_k - rho_k
- * (use_a 1: from the augmented matrix to the penalty one), then U = H.
+ * (use_a 1: from the augmented matrix to the penalty one).
  */
 static void
 add_rows(struct sys *s, int use_a)
@@ -81,7 +81,6 @@ add_rows(struct sys *s, int use_a)
 			for (j = i; j <= p; j++)
 				band_add(n, p, s->H, r->first + i, r->first + j, c * r->v[i] * r->v[j]);
 	}
-	memcpy(s->U, s->H, (size_t)n * (size_t)(p + 1) * sizeof *s->U);
 }
 
 /* Dense Cholesky S = R^T R of the m x m Schur complement, in place (upper). */
@@ -598,6 +597,14 @@ newton_jacobian(struct sys *s, const struct dm_curve *c, const struct solve_repo
 
 /* The condition message the man page documents. */
 static int
+singular_error(const struct dm_curve *c, int row, struct dm_err *e)
+{
+	return dm_errf(e, c->file, c->line,
+	    "singular system: the constraints do not determine the curve near control point %d (add constraints there)",
+	    row);
+}
+
+static int
 cond_error(const struct dm_curve *c, double cond, struct dm_err *e)
 {
 	return dm_errf(e, c->file, c->line,
@@ -624,7 +631,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 {
 	int n = c->n, p = c->p, m, i, k, j, cc, iter, rational = c->rational;
 	size_t len = (size_t)n * (size_t)(p + 1);
-	double alpha = o->alpha, beta = o->beta, md, scale, bc, prev, *J = NULL, *res = NULL;
+	double alpha = o->alpha, beta = o->beta, md, hnorm, scale, bc, prev, *J = NULL, *res = NULL;
 	double *Ph0 = NULL, *Ph = NULL, *D = NULL, *f = NULL;
 	double *tgt = NULL, *tt = NULL, *est = NULL, *P = NULL, *wd = NULL;
 	double ders[3 * (DM_MAXDEG + 1)];
@@ -659,10 +666,12 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	nf = r->nforce;
 
 	/*
-	 * Memory: the band H and its factor U, the homogeneous solution Ph,
-	 * and only what the case needs besides (the input's homogeneous
-	 * columns Ph0 when rational or in rest mode, D in rest mode, f with
-	 * forces): about 17 n doubles for a cubic.
+	 * Memory: the band H (factored in place by the penalty method, copied
+	 * into U by exact mode), the homogeneous solution Ph, and only what
+	 * the case needs besides (the input's homogeneous columns Ph0 when
+	 * rational or in rest mode, D in rest mode, f with forces, exact
+	 * mode's 4 n of work): with the curve's own 5 n, 12 n doubles for a
+	 * cubic by the penalty method, 20 n exactly.
 	 */
 	nh = 3 + rational;
 	keep0 = rational || o->rest;
@@ -729,7 +738,8 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	s.exact = o->exact;
 	s.row = calloc((size_t)m + 1, sizeof *s.row);
 	s.H = calloc(len, sizeof *s.H);
-	s.U = malloc(len * sizeof *s.U);
+	/* The penalty method factors H in place; exact mode keeps H. */
+	s.U = o->exact ? malloc(len * sizeof *s.U) : s.H;
 	if (o->exact) {
 		s.work = malloc(2 * (size_t)n * sizeof *s.work);
 		s.g = malloc((size_t)n * sizeof *s.g);
@@ -776,32 +786,56 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	/*
 	 * The guard: H = K + 2 sum r B^T B, with constraints weighted like
 	 * control points, carries the problem's own conditioning (the penalty
-	 * method's large a only adds benign ill-conditioning on top).
+	 * method's large a only adds benign ill-conditioning on top), and it
+	 * is what the refusal measures, as |H|_1 |H^-1|_1.  Exact mode factors
+	 * H itself.  The penalty method factors only its own matrix
+	 * Hp = H + 2 sum (a - r) B^T B, in place of K, and takes |Hp^-1|_1 for
+	 * |H^-1|_1: raising a constraint's weight from r to a stiffens only
+	 * the constraint's own direction, which r already holds as firmly as
+	 * the neighbouring control points are held, so the softest modes,
+	 * which set |H^-1|, hardly change.  As Hp >= H it is a lower bound
+	 * of the guard's condition, within 3% of it wherever the condition
+	 * exceeds 1e6 (test_solve checks both against the dense truth); only
+	 * constraints as dense as the control points, on systems with a
+	 * condition far below the threshold, put it lower (2.3 times, at
+	 * 3.8e3, with 12 constraints on 40 control points).
 	 */
 	add_rows(&s, 0);
-	if (band_cholesky(n, p, s.U, &i) < 0) {
-		dm_errf(e, c->file, c->line,
-		    "singular system: the constraints do not determine the curve near control point %d (add constraints there)", i);
-		goto out;
+	hnorm = band_norm1(n, p, s.H);
+	if (o->exact) {
+		memcpy(s.U, s.H, len * sizeof *s.U);
+		if (band_cholesky(n, p, s.U, &i) < 0) {
+			singular_error(c, i, e);
+			goto out;
+		}
+	} else {
+		add_rows(&s, 1);
+		if (band_cholesky(n, p, s.U, &i) < 0) {
+			/*
+			 * A pivot that cancels where a large penalty sits is the
+			 * penalty drowning K in rounding; elsewhere K is singular.
+			 */
+			for (k = 0; k < m; k++)
+				if (s.row[k].a > s.row[k].rho && i >= s.row[k].first &&
+				    i <= s.row[k].first + p)
+					break;
+			if (k == m)
+				singular_error(c, i, e);
+			else
+				dm_errf(e, c->file, c->line,
+				    "system cannot be solved accurately: the penalty %g swamps the stiffness near control point %d; use a smaller penalty (-k) or exact mode (-x)",
+				    r->penalty_max, i);
+			goto out;
+		}
 	}
 	/* Ph (3 n at least) is free until the coordinates are solved. */
-	r->cond = band_condest(n, p, s.H, s.U, Ph);
+	r->cond = hnorm * band_inv_norm1(n, p, s.U, Ph);
 	if (r->cond > DM_MAXCOND) {
 		cond_error(c, r->cond, e);
 		goto out;
 	}
-	if (o->exact) {
-		if (schur_build(&s, r->con, e) < 0)
-			goto out;
-	} else {
-		add_rows(&s, 1);
-		if (band_cholesky(n, p, s.U, &i) < 0) {
-			dm_errf(e, c->file, c->line,
-			    "system cannot be solved accurately: the penalty %g swamps the stiffness near control point %d; use a smaller penalty (-k) or exact mode (-x)",
-			    r->penalty_max, i);
-			goto out;
-		}
-	}
+	if (o->exact && schur_build(&s, r->con, e) < 0)
+		goto out;
 
 	/* Forces (paper Fig. 4): f += N(T)^T F, on the homogeneous x, y, z. */
 	for (k = 0; k < nf; k++) {
@@ -1037,8 +1071,9 @@ out:
 	free(est);
 	free(wd);
 	free(s.row);
+	if (s.U != s.H)
+		free(s.U);
 	free(s.H);
-	free(s.U);
 	free(s.work);
 	free(s.g);
 	free(s.y);

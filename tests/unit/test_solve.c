@@ -143,6 +143,57 @@ dense_kkt(int n, int p, const double *U, double al, double be, const int *ord,
 	free(b);
 }
 
+/*
+ * The guard's true 1-norm condition, densely: H = K + 2 sum r_k B_k^T B_k
+ * with K by composite Simpson, r_k = mean(diag K) / |B_k|^2 (dmsolve.1),
+ * and |H^-1|_1 from the n solves H x = e_j.
+ */
+static double
+dense_guard_cond(int n, int p, const double *U, double al, double be,
+    const struct dm_record *r, int nr)
+{
+	double *H = calloc((size_t)n * n, sizeof *H), *A = malloc((size_t)n * n * sizeof *A);
+	double *x = malloc((size_t)n * sizeof *x), *b = malloc((size_t)n * sizeof *b);
+	double md = 0, hn = 0, in = 0, s;
+	int i, j, k;
+
+	for (i = 0; i < n; i++)
+		for (j = 0; j < n; j++)
+			H[i * n + j] = abs(i - j) <= p ? brute(n, p, U, i, j, al, be, 0) : 0;
+	for (i = 0; i < n; i++)
+		md += H[i * n + i] / n;
+	for (k = 0; k < nr; k++) {
+		double nn = 0;
+
+		for (j = 0; j < n; j++)
+			b[j] = nder(n, p, U, j, r[k].order, r[k].t);
+		for (j = 0; j < n; j++)
+			nn += b[j] * b[j];
+		for (i = 0; i < n; i++)
+			for (j = 0; j < n; j++)
+				H[i * n + j] += 2 * md / nn * b[i] * b[j];
+	}
+	for (j = 0; j < n; j++) {
+		for (i = 0, s = 0; i < n; i++)
+			s += fabs(H[i * n + j]);
+		if (s > hn)
+			hn = s;
+		memcpy(A, H, (size_t)n * n * sizeof *A);
+		for (i = 0; i < n; i++)
+			x[i] = i == j;
+		gauss(n, A, x);
+		for (i = 0, s = 0; i < n; i++)
+			s += fabs(x[i]);
+		if (s > in)
+			in = s;
+	}
+	free(H);
+	free(A);
+	free(x);
+	free(b);
+	return hn * in;
+}
+
 int
 main(void)
 {
@@ -505,6 +556,63 @@ main(void)
 		i = run(&c, r, 1, &o, &e);
 		ok(i == -1 && strstr(e.msg, "free to move") != NULL, "refused: tangent alone with stretching");
 		curve_free(&c);
+	}
+	/*
+	 * The condition estimate against the guard's true condition: exact
+	 * mode estimates the guard from its own factor, the penalty method
+	 * from the penalty matrix's (solve.c).  Both must be lower bounds
+	 * within the estimator's factor 3, and where the condition matters
+	 * (above 1e6) the penalty method's within 5% of exact mode's.
+	 */
+	{
+		struct { double al, be; int nr; double lo, hi; int tangents; } cs[] = {
+			{ 1, 0, 10, 0, 1, 0 },
+			{ 0, 1, 2, 0, 1, 0 },
+			{ 0, 1, 3, 0, 0.05, 0 },
+			{ 1, 1, 6, 0.1, 0.9, 1 },
+			{ 1e-6, 1, 2, 0, 0.02, 0 },
+			{ 0, 1, 12, 0, 1, 1 },
+		};
+		double U[64], xyz[3 * 40], cond[2], truth;
+		int n = 40, j, k, mode;
+
+		knots_clamped_uniform(n, 3, U);
+		for (i = 0; i < n; i++) {
+			xyz[3 * i] = (double)i / (n - 1);
+			xyz[3 * i + 1] = sin(3.0 * i / (n - 1));
+			xyz[3 * i + 2] = 0;
+		}
+		for (j = 0; j < (int)(sizeof cs / sizeof cs[0]); j++) {
+			for (k = 0; k < cs[j].nr; k++) {
+				double t = cs[j].lo + (cs[j].hi - cs[j].lo) * k / (cs[j].nr - 1);
+
+				r[k] = cs[j].tangents && k % 2 ? rec(DM_REC_TANGENT, 1, t, 1, 0.5, 0) :
+				    rec(DM_REC_POINT, 0, t, t, cos(t), 0);
+			}
+			truth = dense_guard_cond(n, 3, U, cs[j].al, cs[j].be, r, cs[j].nr);
+			for (mode = 0; mode < 2; mode++) {
+				const struct dm_record *l[16];
+				struct solve_report rep;
+
+				for (k = 0; k < cs[j].nr; k++)
+					l[k] = &r[k];
+				mkcurve(&c, n, 3, U, xyz, NULL);
+				o = opts(cs[j].al, cs[j].be);
+				o.exact = mode;
+				cond[mode] = 0;
+				if (solve_curve(&c, NULL, l, cs[j].nr, &o, &rep, &e) == 0) {
+					cond[mode] = rep.cond;
+					solve_report_free(&rep);
+				}
+				curve_free(&c);
+			}
+			snprintf(what, sizeof what,
+			    "case %d: condition estimates %.4g (penalty) %.4g (exact), guard's true %.4g",
+			    j, cond[0], cond[1], truth);
+			ok(cond[1] <= truth * (1 + 1e-9) && cond[1] >= truth / 3 &&
+			    cond[0] <= truth * (1 + 1e-9) && cond[0] >= truth / 3 &&
+			    (truth < 1e6 || cond[0] >= 0.95 * cond[1]), "%s", what);
+		}
 	}
 	curve_free(&ex);
 	return tap_done("test_solve");
