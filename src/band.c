@@ -108,73 +108,51 @@ band_cholesky(int n, int p, double *a, int *bad)
 }
 
 /*
- * Solve U^T U x = b for one right-hand side whose entries before first
- * are zero: the forward pass leaves them zero, so it starts at first.
+ * Solve U^T U x = b for nrhs columns whose entries before first are all
+ * zero (the forward pass leaves them zero, so it starts there).  A pass
+ * is bound by the latency of its recurrence, x_i waiting on x_(i-1)
+ * (forward) or x_(i+1) (backward), not by its arithmetic: so the columns
+ * go row by row together, each entry of U read once for all of them; the
+ * neighbour a row waits on is subtracted last; and the pivot is applied
+ * as its reciprocal, whose division does not wait on x.
  */
 static void
-solve_from(int n, int p, const double *u, double *x, size_t first)
+solve_cols(int n, int p, const double *u, double *b, int nrhs, size_t first)
 {
-	size_t i, k, k0, np = (size_t)n, pp = (size_t)p;
+	size_t i, k, k0, kn, np = (size_t)n, pp = (size_t)p;
 	const double *row;
-	double s;
+	double *x, inv, s;
+	int r;
 
 	/* U^T y = b, forward: column i of U above the diagonal. */
 	for (i = first; i < np; i++) {
 		k0 = i < pp ? 0 : i - pp;
-		s = x[i];
-		for (k = k0; k < i; k++)
-			s -= u[i + k * pp] * x[k];
-		x[i] = s / u[i * (pp + 1)];
+		inv = 1 / u[i * (pp + 1)];
+		for (r = 0, x = b; r < nrhs; r++, x += np) {
+			s = x[i];
+			for (k = k0; k < i; k++)
+				s -= u[i + k * pp] * x[k];
+			x[i] = s * inv;
+		}
 	}
-	/* U x = y, backward: row i of U. */
+	/* U x = y, backward: row i of U, its far end first. */
 	for (i = np; i-- > 0;) {
 		row = u + i * (pp + 1);
-		s = x[i];
-		for (k = 1; k <= pp && i + k < np; k++)
-			s -= row[k] * x[i + k];
-		x[i] = s / row[0];
+		kn = np - 1 - i < pp ? np - 1 - i : pp;
+		inv = 1 / row[0];
+		for (r = 0, x = b; r < nrhs; r++, x += np) {
+			s = x[i];
+			for (k = kn; k >= 1; k--)
+				s -= row[k] * x[i + k];
+			x[i] = s * inv;
+		}
 	}
 }
 
 void
 band_solve(int n, int p, const double *u, double *b, int nrhs)
 {
-	size_t i, k, k0, np = (size_t)n, pp = (size_t)p;
-	const double *row;
-	double d, s;
-	int r;
-
-	if (nrhs == 1) {
-		solve_from(n, p, u, b, 0);
-		return;
-	}
-	/*
-	 * All right-hand sides row by row, so that each entry of U is read
-	 * from memory once for all of them.
-	 */
-	for (i = 0; i < np; i++) {
-		k0 = i < pp ? 0 : i - pp;
-		d = u[i * (pp + 1)];
-		for (r = 0; r < nrhs; r++) {
-			double *x = b + (size_t)r * np;
-
-			s = x[i];
-			for (k = k0; k < i; k++)
-				s -= u[i + k * pp] * x[k];
-			x[i] = s / d;
-		}
-	}
-	for (i = np; i-- > 0;) {
-		row = u + i * (pp + 1);
-		for (r = 0; r < nrhs; r++) {
-			double *x = b + (size_t)r * np;
-
-			s = x[i];
-			for (k = 1; k <= pp && i + k < np; k++)
-				s -= row[k] * x[i + k];
-			x[i] = s / row[0];
-		}
-	}
+	solve_cols(n, p, u, b, nrhs, 0);
 }
 
 /*
@@ -211,7 +189,7 @@ band_inv_norm1(int n, int p, const double *u, double *work)
 		z[i] = y[i] >= 0 ? 1 : -1;
 	}
 	alt = 2 * alt / (3.0 * n);
-	solve_from(n, p, u, z, 0);
+	solve_cols(n, p, u, z, 1, 0);
 	jmax = 0;
 	zmax = -1;
 	for (i = 0; i < n; i++)
@@ -221,7 +199,7 @@ band_inv_norm1(int n, int p, const double *u, double *work)
 		}
 	for (i = 0; i < n; i++)
 		y[i] = i == jmax ? 1 : 0;
-	solve_from(n, p, u, y, (size_t)jmax);
+	solve_cols(n, p, u, y, 1, (size_t)jmax);
 	est2 = 0;
 	for (i = 0; i < n; i++)
 		est2 += fabs(y[i]);

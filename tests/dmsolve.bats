@@ -128,7 +128,8 @@ setup() {
 		for (i = 1; i <= 10; i++) {
 			if (y[i] - y[22 - i] > 1e-12 || y[22 - i] - y[i] > 1e-12) ok = 0
 			if (x[i] + x[22 - i] - 1 > 1e-12 || 1 - x[i] - x[22 - i] > 1e-12) ok = 0
-			if (y[i] < y[11] || y[i] > 0) ok = 0
+			# the held ends are at 0 to rounding, either side of it
+			if (y[i] < y[11] || y[i] > 1e-12) ok = 0
 		}
 		exit !ok }' "$T/pts"
 }
