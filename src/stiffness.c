@@ -61,13 +61,16 @@ enum { MASS = 1, STRETCH = 2, BEND = 4 };
 
 /* Room for the m = p + 1 values of a span at each of up to p + 1 points. */
 #define TABLE	((DM_MAXDEG + 1) * (DM_MAXDEG + 1))
+/* Room for basis_gaps() of degree up to p. */
+#define GAPS	(DM_MAXDEG * (DM_MAXDEG + 1) / 2 + 1)
 
 /*
  * The derivatives come from the lower-degree functions (NURBS Book eq.
  * 2.7): N'_{i,p} = p (N_{i,p-1} / (U_{i+p} - U_i) - N_{i+1,p-1} /
  * (U_{i+p+1} - U_{i+1})), applied once for N' and twice for N''.  With the
- * knot gaps of a span worked out once, each Gauss point costs the A2.2
- * recurrences of degrees p - 1 and p - 2, cheaper than A2.3 at degree p.
+ * knot gaps of a span worked out once (their reciprocals, for A2.2 too:
+ * basis_gaps), each Gauss point costs the A2.2 recurrences of degrees
+ * p - 1 and p - 2 without a division, cheaper than A2.3 at degree p.
  *
  * A span's values at all its Gauss points are tabulated first (row q,
  * N*[q m + j]); each element entry is then one sum over q kept in a
@@ -80,6 +83,7 @@ stiffness_add(int n, int p, const double *U, double alpha, double beta,
 {
 	double gx[DM_MAXDEG + 1], gw[DM_MAXDEG + 1];
 	double c[DM_MAXDEG + 2], d[DM_MAXDEG + 2];
+	double g0[GAPS], g1[GAPS], g2[GAPS];
 	double L[DM_MAXDEG + 3], M[DM_MAXDEG + 3], D1[DM_MAXDEG + 3];
 	double N0[TABLE], N1[TABLE], N2[TABLE], A0[TABLE], A1[TABLE], A2[TABLE];
 	double a, b, h, u, wt, e, *Krow, *n1, *n2;
@@ -108,25 +112,30 @@ stiffness_add(int n, int p, const double *U, double alpha, double beta,
 			c[j] = j >= 1 && j <= p ? inv_gap(U, s + j, s - p + j) : 0;
 			d[j] = bend && j >= 2 && j <= p ? inv_gap(U, s + j - 1, s - p + j) : 0;
 		}
+		basis_gaps(s, p - 1, U, g1);
+		if (bend)
+			basis_gaps(s, p - 2, U, g2);
+		if (mass)
+			basis_gaps(s, p, U, g0);
 		for (q = 0; q < g; q++) {
 			u = a + h * (gx[q] + 1);
 			wt = h * gw[q];
 			n1 = N1 + q * m;
 			n2 = N2 + q * m;
 			/* L[j] = N_{s-p+j,p-1}, nonzero for j = 1..p. */
-			basis_funs(s, u, p - 1, U, L + 1);
+			basis_funs_gaps(s, u, p - 1, U, g1, L + 1);
 			for (j = 0; j < m; j++)
 				n1[j] = p * (c[j] * L[j] - c[j + 1] * L[j + 1]);
 			if (bend) {
 				/* M[j] = N_{s-p+j,p-2}, nonzero for j = 2..p. */
-				basis_funs(s, u, p - 2, U, M + 2);
+				basis_funs_gaps(s, u, p - 2, U, g2, M + 2);
 				for (j = 1; j <= p; j++)
 					D1[j] = (p - 1) * (d[j] * M[j] - d[j + 1] * M[j + 1]);
 				for (j = 0; j < m; j++)
 					n2[j] = p * (c[j] * D1[j] - c[j + 1] * D1[j + 1]);
 			}
 			if (mass)
-				basis_funs(s, u, p, U, N0 + q * m);
+				basis_funs_gaps(s, u, p, U, g0, N0 + q * m);
 			for (j = 0; j < m; j++) {
 				A0[q * m + j] = wt * gamma * N0[q * m + j];
 				A1[q * m + j] = wt * alpha * n1[j];
