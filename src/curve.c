@@ -8,6 +8,7 @@
 #include "basis.h"
 #include "curve.h"
 #include "dmlimits.h"
+#include "mem.h"
 
 int
 curve_alloc(struct dm_curve *c, int n, int p, struct dm_err *e)
@@ -17,8 +18,8 @@ curve_alloc(struct dm_curve *c, int n, int p, struct dm_err *e)
 		return dm_errf(e, NULL, 0, "curve size out of range");
 	c->n = n;
 	c->p = p;
-	c->U = malloc(sizeof(double) * (size_t)(n + p + 1));
-	c->P = malloc(sizeof(double) * 4 * (size_t)n);
+	c->U = mem_alloc((size_t)(n + p + 1), sizeof(double));
+	c->P = mem_alloc(4 * (size_t)n, sizeof(double));
 	if (c->U == NULL || c->P == NULL) {
 		curve_free(c);
 		return dm_errf(e, NULL, 0, "out of memory for a curve of %d control points", n);

@@ -10,6 +10,7 @@
 #include "band.h"
 #include "cli.h"
 #include "format.h"
+#include "mem.h"
 #include "solve.h"
 #include "stiffness.h"
 
@@ -96,7 +97,7 @@ main(int argc, char *argv[])
 		ks[i].beta = beta;
 		ks[i].n = c->n;
 		ks[i].p = c->p;
-		ks[i].K = calloc(len, sizeof *ks[i].K);
+		ks[i].K = mem_zalloc(len, sizeof *ks[i].K);
 		if (ks[i].K == NULL) {
 			dm_errf(&e, c->file, c->line, "out of memory");
 			cli_fail(&e);
@@ -125,7 +126,7 @@ main(int argc, char *argv[])
 			 * when rational), by quadrature of the curve's derivatives:
 			 * the same number without x^T K x's cancellation.
 			 */
-			double *x = malloc(4 * (size_t)c->n * sizeof *x);
+			double *x = mem_alloc(4 * (size_t)c->n, sizeof *x);
 			int cc;
 
 			if (x == NULL) {

@@ -17,6 +17,7 @@
 
 #include "curve.h"
 #include "dxf.h"
+#include "mem.h"
 #include "surface.h"
 
 /* ---- sampling ---- */
@@ -38,7 +39,7 @@ pt_push(struct ptbuf *b, const double x[3], struct dm_err *e)
 		    DXF_MAXPOINTS);
 	if (b->n == b->cap) {
 		long cap = b->cap ? 2 * b->cap : 256;
-		double *p = realloc(b->p, sizeof(double) * 3 * (size_t)cap);
+		double *p = mem_grow(b->p, 3 * (size_t)b->n, 3 * (size_t)cap, sizeof(double));
 
 		if (p == NULL)
 			return dm_errf(e, NULL, 0, "out of memory for %ld sampled points", cap);

@@ -15,6 +15,7 @@
 #include "dmlimits.h"
 #include "format.h"
 #include "lines.h"
+#include "mem.h"
 #include "num.h"
 
 /* Knots written per "knots" line: short lines diff and read well. */
@@ -36,7 +37,7 @@ dvec_push(struct dvec *d, double x, size_t limit)
 			cap = limit;
 		if (d->n >= cap)
 			return -1;
-		if ((v = realloc(d->v, cap * sizeof *v)) == NULL)
+		if ((v = mem_grow(d->v, d->n, cap, sizeof *v)) == NULL)
 			return -1;
 		d->v = v;
 		d->cap = cap;
@@ -520,7 +521,7 @@ stiffness_line(struct parser *ps)
 			    n, p, c->n, c->p);
 		k->n = (int)n;
 		k->p = (int)p;
-		if ((k->K = calloc((size_t)n * (size_t)(p + 1), sizeof *k->K)) == NULL)
+		if ((k->K = mem_zalloc((size_t)n * (size_t)(p + 1), sizeof *k->K)) == NULL)
 			return nomem(ps);
 		ps->have_band = 1;
 		return 0;

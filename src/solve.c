@@ -12,6 +12,7 @@
 #include "basis.h"
 #include "curve.h"
 #include "dmlimits.h"
+#include "mem.h"
 #include "solve.h"
 #include "stiffness.h"
 
@@ -350,6 +351,23 @@ to_cartesian(int n, const double *Ph, int rational, const double *D, double *P)
 	}
 }
 
+/* The larger of m and the largest |x|, |y|, |z| of n points x y z w. */
+static double
+max_abs_xyz(const double *P, int n, double m)
+{
+	size_t i, len = 4 * (size_t)n;
+
+	for (i = 0; i < len; i += 4) {
+		if (fabs(P[i]) > m)
+			m = fabs(P[i]);
+		if (fabs(P[i + 1]) > m)
+			m = fabs(P[i + 1]);
+		if (fabs(P[i + 2]) > m)
+			m = fabs(P[i + 2]);
+	}
+	return m;
+}
+
 static const char *
 kind_name(const struct dm_record *r)
 {
@@ -547,8 +565,8 @@ newton_jacobian(struct sys *s, const struct dm_curve *c, const struct solve_repo
 	*pivp = malloc((size_t)nu * sizeof **pivp);
 	J = *Jp = malloc((size_t)nu * nu * sizeof *J);
 	t = calloc((size_t)s->m + 1, sizeof *t);
-	dx = malloc((size_t)n * sizeof *dx);
-	P = calloc(4 * (size_t)n, sizeof *P);
+	dx = mem_alloc((size_t)n, sizeof *dx);
+	P = mem_zalloc(4 * (size_t)n, sizeof *P);
 	if (!uk || !uj || !*pivp || !J || !t || !dx || !P) {
 		free(t);
 		free(dx);
@@ -675,13 +693,13 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	 */
 	nh = 3 + rational;
 	keep0 = rational || o->rest;
-	Ph = malloc((size_t)nh * n * sizeof *Ph);
+	Ph = mem_alloc((size_t)nh * n, sizeof *Ph);
 	if (keep0)
-		Ph0 = malloc((size_t)nh * n * sizeof *Ph0);
+		Ph0 = mem_alloc((size_t)nh * n, sizeof *Ph0);
 	if (o->rest)
-		D = calloc((size_t)nh * n, sizeof *D);
+		D = mem_zalloc((size_t)nh * n, sizeof *D);
 	if (nf)
-		f = calloc(3 * (size_t)n, sizeof *f);
+		f = mem_zalloc(3 * (size_t)n, sizeof *f);
 	tgt = malloc((3 * (size_t)m + 1) * sizeof *tgt);
 	tt = malloc(((size_t)m + 1) * sizeof *tt);
 	est = calloc(3 * ((size_t)m + 1) * (DM_MAXDEG + 1), sizeof *est);
@@ -737,13 +755,13 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	s.m = m;
 	s.exact = o->exact;
 	s.row = calloc((size_t)m + 1, sizeof *s.row);
-	s.H = calloc(len, sizeof *s.H);
+	s.H = mem_zalloc(len, sizeof *s.H);
 	/* The penalty method factors H in place; exact mode keeps H. */
-	s.U = o->exact ? malloc(len * sizeof *s.U) : s.H;
+	s.U = o->exact ? mem_alloc(len, sizeof *s.U) : s.H;
 	if (o->exact) {
-		s.work = malloc(2 * (size_t)n * sizeof *s.work);
-		s.g = malloc((size_t)n * sizeof *s.g);
-		s.y = malloc((size_t)n * sizeof *s.y);
+		s.work = mem_alloc(2 * (size_t)n, sizeof *s.work);
+		s.g = mem_alloc((size_t)n, sizeof *s.g);
+		s.y = mem_alloc((size_t)n, sizeof *s.y);
 	}
 	s.lam = malloc(((size_t)m + 1) * sizeof *s.lam);
 	s.dlam = malloc(((size_t)m + 1) * sizeof *s.dlam);
@@ -912,12 +930,6 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	 * step exact up to rounding and the second a check.  For a
 	 * non-rational curve w = 1 and the target is V itself.
 	 */
-	scale = 0;
-	for (i = 0; i < 4 * n; i++)
-		if ((i & 3) != 3 && fabs(c->P[i]) > scale)
-			scale = fabs(c->P[i]);
-	if (scale <= 0)
-		scale = 1;
 	nu = 0;
 	for (k = 0; rational && k < m; k++)
 		if (r->con[k].order > 0) {
@@ -934,10 +946,14 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 		    nu, MAXUNKNOWN);
 		goto out;
 	}
+	/* The size the iteration's convergence is measured against. */
+	scale = nu > 0 ? max_abs_xyz(c->P, n, 0) : 1;
+	if (scale <= 0)
+		scale = 1;
 	if (nu > 0) {
 		if (newton_jacobian(&s, c, r, wd, Ph + 3 * (size_t)n, nu, &uk, &uj, &J, &piv, e) < 0)
 			goto out;
-		if ((P = malloc(4 * (size_t)n * sizeof *P)) == NULL ||
+		if ((P = mem_alloc(4 * (size_t)n, sizeof *P)) == NULL ||
 		    (res = malloc(3 * (size_t)nu * sizeof *res)) == NULL) {
 			dm_errf(e, c->file, c->line, "out of memory");
 			goto out;
@@ -1000,9 +1016,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 		 * there: a step that no longer halves the residual below 1e-6 of
 		 * the size has reached it.
 		 */
-		for (i = 0; i < 4 * n; i++)
-			if ((i & 3) != 3 && fabs(P[i]) > scale)
-				scale = fabs(P[i]);
+		scale = max_abs_xyz(P, n, scale);
 		if (change <= 1e-13 * scale || (!o->exact && change <= 1e-6 * scale &&
 		    change > prev / 2))
 			break;

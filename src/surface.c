@@ -7,6 +7,7 @@
 
 #include "basis.h"
 #include "dmlimits.h"
+#include "mem.h"
 #include "surface.h"
 
 int
@@ -20,9 +21,9 @@ surface_alloc(struct dm_surface *s, int nu, int nv, int p, int q, struct dm_err 
 	s->nv = nv;
 	s->p = p;
 	s->q = q;
-	s->U = malloc(sizeof(double) * (size_t)(nu + p + 1));
-	s->V = malloc(sizeof(double) * (size_t)(nv + q + 1));
-	s->P = malloc(sizeof(double) * 4 * (size_t)nu * (size_t)nv);
+	s->U = mem_alloc((size_t)(nu + p + 1), sizeof(double));
+	s->V = mem_alloc((size_t)(nv + q + 1), sizeof(double));
+	s->P = mem_alloc(4 * (size_t)nu * (size_t)nv, sizeof(double));
 	if (s->U == NULL || s->V == NULL || s->P == NULL) {
 		surface_free(s);
 		return dm_errf(e, NULL, 0, "out of memory for a surface of %d x %d control points", nu, nv);
