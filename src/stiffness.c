@@ -93,6 +93,9 @@ stiffness_add(int n, int p, const double *U, double alpha, double beta,
 
 	g = mass ? p + 1 : p;
 	gauss_legendre(g, gx, gw);
+	/* Entries no span writes stay 0: c and d at their ends, unused terms. */
+	for (j = 0; j < DM_MAXDEG + 2; j++)
+		c[j] = d[j] = 0;
 	for (i = 0; i < g * m; i++)
 		N0[i] = N1[i] = N2[i] = A0[i] = A1[i] = A2[i] = 0;
 	for (j = 0; j < DM_MAXDEG + 3; j++)
@@ -108,10 +111,10 @@ stiffness_add(int n, int p, const double *U, double alpha, double beta,
 		 * N_{s-p+j,p-1} has support [U[s-p+j], U[s+j]], its degree
 		 * p - 2 part N_{s-p+j,p-2} [U[s-p+j], U[s+j-1]].
 		 */
-		for (j = 0; j <= p + 1; j++) {
-			c[j] = j >= 1 && j <= p ? inv_gap(U, s + j, s - p + j) : 0;
-			d[j] = bend && j >= 2 && j <= p ? inv_gap(U, s + j - 1, s - p + j) : 0;
-		}
+		for (j = 1; j <= p; j++)
+			c[j] = inv_gap(U, s + j, s - p + j);
+		for (j = 2; bend && j <= p; j++)
+			d[j] = inv_gap(U, s + j - 1, s - p + j);
 		basis_gaps(s, p - 1, U, g1);
 		if (bend)
 			basis_gaps(s, p - 2, U, g2);
@@ -136,11 +139,12 @@ stiffness_add(int n, int p, const double *U, double alpha, double beta,
 			}
 			if (mass)
 				basis_funs_gaps(s, u, p, U, g0, N0 + q * m);
-			for (j = 0; j < m; j++) {
-				A0[q * m + j] = wt * gamma * N0[q * m + j];
+			for (j = 0; j < m; j++)
 				A1[q * m + j] = wt * alpha * n1[j];
+			for (j = 0; bend && j < m; j++)
 				A2[q * m + j] = wt * beta * n2[j];
-			}
+			for (j = 0; mass && j < m; j++)
+				A0[q * m + j] = wt * gamma * N0[q * m + j];
 		}
 		for (i = 0; i < m; i++) {
 			Krow = K + (size_t)(s - p + i) * (size_t)m;
