@@ -346,7 +346,8 @@ to_cartesian(int n, const double *Ph, int rational, const double *D, double *P)
 				continue;
 		}
 		for (c = 0; c < 3; c++)
-			P[4 * (size_t)i + c] = Ph[(size_t)c * n + i] / w;
+			P[4 * (size_t)i + c] = rational ? Ph[(size_t)c * n + i] / w :
+			    Ph[(size_t)c * n + i];
 		P[4 * (size_t)i + 3] = w;
 	}
 }

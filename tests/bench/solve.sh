@@ -24,27 +24,49 @@ gen() {	# gen N: a cubic wave of N control points and 10 point constraints
 	}' > "$tmp/c$1.dm"
 }
 now() { date +%s.%N; }
+# Each case runs R times and every figure is the median of its runs: this
+# machine's speed and its first touches of fresh memory vary from run to
+# run by up to a third.
+R=${R:-7}
 printf '%-8s %-5s %9s %9s %9s %9s %7s %9s\n' n mode wall_s read_cpu solve_cpu write_cpu io_share peak_MiB
 for n in 1000 10000 100000 1000000; do
 	gen $n
 	for mode in pen exact; do
 		opt=""
 		[ "$mode" = exact ] && opt=-x
-		t0=$(now)
-		DM_TIMING=1 bin/dmsolve $opt -a 1 -b 0 "$tmp/c$n.dm" 2> "$tmp/err" > /dev/null
-		t1=$(now)
-		awk -v n=$n -v mode=$mode -v t0="$t0" -v t1="$t1" '/timing/ {
-			gsub(/[(),]/, " ")
-			# read X s cpu R solve Y s cpu S write Z s cpu W peak memory M KiB
-			for (i = 1; i <= NF; i++) {
-				if ($i == "read") r = $(i + 4)
-				if ($i == "solve") s = $(i + 4)
-				if ($i == "write") w = $(i + 4)
-				if ($i == "memory") m = $(i + 1)
-			}
-			printf "%-8d %-5s %9.3f %9.3f %9.3f %9.3f %6.0f%% %9.1f\n", n, mode, t1 - t0, r, s, w,
-			    100 * (r + w) / (r + s + w), m / 1024
-		}' "$tmp/err"
+		: > "$tmp/runs"
+		r=0
+		while [ $r -lt $R ]; do
+			t0=$(now)
+			DM_TIMING=1 bin/dmsolve $opt -a 1 -b 0 "$tmp/c$n.dm" 2> "$tmp/err" > /dev/null
+			t1=$(now)
+			awk -v t0="$t0" -v t1="$t1" '/timing/ {
+				gsub(/[(),]/, " ")
+				# read X s cpu R solve Y s cpu S write Z s cpu W peak memory M KiB
+				for (i = 1; i <= NF; i++) {
+					if ($i == "read") r = $(i + 4)
+					if ($i == "solve") s = $(i + 4)
+					if ($i == "write") w = $(i + 4)
+					if ($i == "memory") m = $(i + 1)
+				}
+				print t1 - t0, r, s, w, m
+			}' "$tmp/err" >> "$tmp/runs"
+			r=$((r + 1))
+		done
+		for col in 1 2 3 4 5; do
+			cut -d' ' -f$col "$tmp/runs" | sort -g | awk '{ v[NR] = $1 }
+			    END { print v[int((NR + 1) / 2)] }'
+		done | paste -s -d' ' - > "$tmp/med"
+		read -r wall rd sv wr mem < "$tmp/med"
+		awk -v n=$n -v mode=$mode -v wall="$wall" -v r="$rd" -v s="$sv" -v w="$wr" -v m="$mem" 'BEGIN {
+			printf "%-8d %-5s %9.3f %9.3f %9.3f %9.3f %6.0f%% %9.1f\n", n, mode, wall, r, s, w,
+			    100 * (r + w) / (r + s + w), m / 1024 }'
+		if [ $n = 1000000 ] && [ $mode = pen ]; then
+			awk '{ k += $3 < $2 + $4 } END {
+				printf "target at 10^6 (penalty): solve below read + write in %d of %d runs; ", k, NR }' "$tmp/runs"
+			awk -v r="$rd" -v s="$sv" -v w="$wr" 'BEGIN {
+				printf "median solve %.3f s against %.3f s, %.0f%% of it\n", s, r + w, 100 * s / (r + w) }'
+		fi
 	done
 done
 # bending at 10^5: refused with the condition estimate, nothing written
