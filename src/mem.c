@@ -22,8 +22,8 @@
 
 #include "mem.h"
 
-/* Smaller arrays fit in a few huge pages' worth of small ones anyway. */
-#define MEM_BIG		((size_t)4 << 20)
+/* A smaller block cannot hold a whole 2 MiB page. */
+#define MEM_BIG		((size_t)2 << 20)
 
 static void *
 advise(void *p, size_t bytes)
