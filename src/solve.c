@@ -24,6 +24,9 @@
 #define MAXITER		8
 #define MAXUNKNOWN	200
 
+/* The most coordinates solved together: x, y and z. */
+#define SYS_COLS	3
+
 /* One constraint row: the order-k basis derivatives at T, N[first..first+p]. */
 struct row {
 	int first;
@@ -37,12 +40,10 @@ struct sys {
 	int n, p, m, exact;
 	double *H;		/* K (+ gamma M) + 2 sum c B^T B, upper band */
 	double *U;		/* its Cholesky factor; the penalty method's is H itself */
-	double *work;		/* exact mode: 2 n */
-	double *g;		/* exact mode: n */
-	double *y;		/* exact mode: n */
+	double *t1, *t2;	/* exact mode: SYS_COLS columns of n each */
 	struct row *row;
 	double *schur;		/* exact: m x m, its Cholesky factor R (upper) */
-	double *lam, *dlam;	/* m */
+	double *lam, *dlam;	/* SYS_COLS columns of m: multipliers */
 };
 
 static double
@@ -135,23 +136,27 @@ schur_solve(const double *R, int m, int q, double *x)
 }
 
 /*
- * S = B H^-1 B^T, one banded solve per constraint: O(m n p) time, O(n + m^2)
- * memory.  A singular S means dependent or conflicting constraints: name
+ * S = B H^-1 B^T, a banded solve per constraint (three to a pass): O(m n p)
+ * time, O(n + m^2) memory.  A singular S means dependent or conflicting constraints: name
  * the failing one and the earlier one it leans on most.
  */
 static int
 schur_build(struct sys *s, const struct solve_con *con, struct dm_err *e)
 {
-	int n = s->n, p = s->p, m = s->m, k, l, i, bad;
-	double *S = s->schur, *z = s->y;
+	int n = s->n, p = s->p, m = s->m, k, l, i, c, nc, bad;
+	double *S = s->schur, *z;
 
-	for (l = 0; l < m; l++) {
-		for (i = 0; i < n; i++)
-			z[i] = 0;
-		row_axpy(&s->row[l], p, 1, z);
-		band_solve(n, p, s->U, z, 1);
-		for (k = 0; k < m; k++)
-			S[k * m + l] = row_dot(&s->row[k], p, z);
+	/* Columns H^-1 B_l^T, SYS_COLS to a pass of the banded solve. */
+	for (l = 0; l < m; l += nc) {
+		nc = m - l < SYS_COLS ? m - l : SYS_COLS;
+		for (i = 0; i < nc * n; i++)
+			s->t1[i] = 0;
+		for (c = 0; c < nc; c++)
+			row_axpy(&s->row[l + c], p, 1, s->t1 + (size_t)c * n);
+		band_solve(n, p, s->U, s->t1, nc);
+		for (c = 0, z = s->t1; c < nc; c++, z += n)
+			for (k = 0; k < m; k++)
+				S[k * m + l + c] = row_dot(&s->row[k], p, z);
 	}
 	for (k = 0; k < m; k++)
 		for (l = k + 1; l < m; l++)
@@ -188,120 +193,108 @@ schur_build(struct sys *s, const struct solve_con *con, struct dm_err *e)
 }
 
 /*
- * One coordinate: minimise 1/2 x^T S0 x - f^T x subject to B_k x = t_k.
- * f may be NULL (no forces).  x gets n numbers.
+ * nc coordinates (nc <= SYS_COLS) at once: for each, minimise
+ * 1/2 x^T S0 x - f^T x subject to B_k x = t_k.  Column c of f (NULL for no
+ * forces) and of x are n numbers at c n, its targets t[c m + k]; every
+ * banded solve serves all the columns in one pass.
  */
 static void
-sys_solve(struct sys *s, const double *f, const double *t, double *x)
+sys_solve(struct sys *s, const double *f, const double *t, double *x, int nc)
 {
-	int n = s->n, p = s->p, m = s->m, k, i, it;
-	double *g = s->g, *y = s->y, *lam = s->lam, *dl = s->dlam;
+	int n = s->n, p = s->p, m = s->m, k, c, it;
+	size_t i, len = (size_t)nc * (size_t)n;
+	double *y = s->t1, *rs = s->t2;
 
 	if (!s->exact) {
 		/* Paper eq. 22: (K + 2 sum a B^T B) P = f + 2 sum a B^T X. */
-		for (i = 0; i < n; i++)
+		for (i = 0; i < len; i++)
 			x[i] = f ? f[i] : 0;
-		for (k = 0; k < m; k++)
-			row_axpy(&s->row[k], p, 2 * s->row[k].a * t[k], x);
-		band_solve(n, p, s->U, x, 1);
+		for (c = 0; c < nc; c++)
+			for (k = 0; k < m; k++)
+				row_axpy(&s->row[k], p, 2 * s->row[k].a * t[c * m + k], x + (size_t)c * n);
+		band_solve(n, p, s->U, x, nc);
 		return;
 	}
-	for (i = 0; i < n; i++)
-		g[i] = f ? f[i] : 0;
 	/*
 	 * KKT: K x + B^T l = f, B x = t, written with H = K + 2 sum r B^T B and
 	 * g = f + 2 sum r B^T t (the same equations, as B x = t):
 	 *	H x + B^T l = g,  B x = t.
 	 * l = S^-1 (B H^-1 g - t), x = H^-1 (g - B^T l).
 	 */
-	for (k = 0; k < m; k++)
-		row_axpy(&s->row[k], p, 2 * s->row[k].rho * t[k], g);
-	memcpy(y, g, (size_t)n * sizeof *y);
-	band_solve(n, p, s->U, y, 1);
-	for (k = 0; k < m; k++)
-		lam[k] = row_dot(&s->row[k], p, y) - t[k];
-	schur_solve(s->schur, m, m, lam);
-	memcpy(x, g, (size_t)n * sizeof *x);
-	for (k = 0; k < m; k++)
-		row_axpy(&s->row[k], p, -lam[k], x);
-	band_solve(n, p, s->U, x, 1);
+	for (i = 0; i < len; i++)
+		y[i] = f ? f[i] : 0;
+	for (c = 0; c < nc; c++)
+		for (k = 0; k < m; k++)
+			row_axpy(&s->row[k], p, 2 * s->row[k].rho * t[c * m + k], y + (size_t)c * n);
+	memcpy(x, y, len * sizeof *x);
+	band_solve(n, p, s->U, y, nc);
+	for (c = 0; c < nc; c++) {
+		double *lam = s->lam + c * m;
+
+		for (k = 0; k < m; k++)
+			lam[k] = row_dot(&s->row[k], p, y + (size_t)c * n) - t[c * m + k];
+		schur_solve(s->schur, m, m, lam);
+		for (k = 0; k < m; k++)
+			row_axpy(&s->row[k], p, -lam[k], x + (size_t)c * n);
+	}
+	band_solve(n, p, s->U, x, nc);
 	/*
 	 * Two steps of iterative refinement on the whole KKT system, with the
 	 * same factors: residuals rs = g - H x - B^T l, rc = t - B x.
 	 */
 	for (it = 0; it < 2; it++) {
-		double *rs = s->work, *hx = s->work + n;
+		for (c = 0; c < nc; c++) {
+			double *rc = rs + (size_t)c * n, *lam = s->lam + c * m;
 
-		band_mul(n, p, s->H, x, hx);
-		for (i = 0; i < n; i++)
-			rs[i] = g[i] - hx[i];
-		for (k = 0; k < m; k++)
-			row_axpy(&s->row[k], p, -lam[k], rs);
-		memcpy(y, rs, (size_t)n * sizeof *y);
-		band_solve(n, p, s->U, y, 1);
-		for (k = 0; k < m; k++)
-			dl[k] = row_dot(&s->row[k], p, y) - (t[k] - row_dot(&s->row[k], p, x));
-		schur_solve(s->schur, m, m, dl);
-		for (k = 0; k < m; k++)
-			row_axpy(&s->row[k], p, -dl[k], rs);
-		band_solve(n, p, s->U, rs, 1);
-		for (i = 0; i < n; i++)
+			band_mul(n, p, s->H, x + (size_t)c * n, rc);
+			for (i = 0; i < (size_t)n; i++)
+				rc[i] = (f ? f[(size_t)c * n + i] : 0) - rc[i];
+			for (k = 0; k < m; k++)
+				row_axpy(&s->row[k], p, 2 * s->row[k].rho * t[c * m + k] - lam[k], rc);
+		}
+		memcpy(y, rs, len * sizeof *y);
+		band_solve(n, p, s->U, y, nc);
+		for (c = 0; c < nc; c++) {
+			double *dl = s->dlam + c * m, *xc = x + (size_t)c * n;
+
+			for (k = 0; k < m; k++)
+				dl[k] = row_dot(&s->row[k], p, y + (size_t)c * n) -
+				    (t[c * m + k] - row_dot(&s->row[k], p, xc));
+			schur_solve(s->schur, m, m, dl);
+			for (k = 0; k < m; k++)
+				row_axpy(&s->row[k], p, -dl[k], rs + (size_t)c * n);
+		}
+		band_solve(n, p, s->U, rs, nc);
+		for (i = 0; i < len; i++)
 			x[i] += rs[i];
-		for (k = 0; k < m; k++)
-			lam[k] += dl[k];
+		for (i = 0; i < (size_t)nc * (size_t)m; i++)
+			s->lam[i] += s->dlam[i];
 	}
 }
 
 /*
  * Rest mode solves for the displacement D = x - x0: the targets become
  * t - B x0.  base is x0 (NULL in absolute mode); x gets x0 + D, d gets D
- * (rest mode only).
+ * (rest mode only).  Columns as sys_solve(); tt holds nc m targets.
  */
 static void
 coord(struct sys *s, const double *f, const double *t, const double *base,
-    double *tt, double *d, double *x)
+    double *tt, double *d, double *x, int nc)
 {
-	int k, i;
+	size_t i, len = (size_t)nc * (size_t)s->n;
+	int k, c;
 
 	if (base == NULL) {
-		sys_solve(s, f, t, x);
+		sys_solve(s, f, t, x, nc);
 		return;
 	}
-	for (k = 0; k < s->m; k++)
-		tt[k] = t[k] - row_dot(&s->row[k], s->p, base);
-	sys_solve(s, f, tt, d);
-	for (i = 0; i < s->n; i++)
+	for (c = 0; c < nc; c++)
+		for (k = 0; k < s->m; k++)
+			tt[c * s->m + k] = t[c * s->m + k] -
+			    row_dot(&s->row[k], s->p, base + (size_t)c * s->n);
+	sys_solve(s, f, tt, d, nc);
+	for (i = 0; i < len; i++)
 		x[i] = base[i] + d[i];
-}
-
-/*
- * The penalty method for x, y and z at once (columns cc * n of f, base,
- * d and x; targets t[cc * m + k]): one pass of the banded solve serves all
- * three right-hand sides.  As coord() otherwise.
- */
-static void
-penalty3(struct sys *s, const double *f, const double *t, const double *base,
-    double *d, double *x)
-{
-	int n = s->n, p = s->p, m = s->m, k, i, cc;
-	double *y = base ? d : x, tk;
-
-	for (cc = 0; cc < 3; cc++) {
-		double *yc = y + (size_t)cc * n;
-
-		for (i = 0; i < n; i++)
-			yc[i] = f ? f[(size_t)cc * n + i] : 0;
-		for (k = 0; k < m; k++) {
-			tk = t[(size_t)cc * m + k];
-			if (base)
-				tk -= row_dot(&s->row[k], p, base + (size_t)cc * n);
-			row_axpy(&s->row[k], p, 2 * s->row[k].a * tk, yc);
-		}
-	}
-	band_solve(n, p, s->U, y, 3);
-	if (base)
-		for (i = 0; i < 3 * n; i++)
-			x[i] = base[i] + d[i];
 }
 
 /* Column c of an optional array of columns of n numbers. */
@@ -589,7 +582,7 @@ newton_jacobian(struct sys *s, const struct dm_curve *c, const struct solve_repo
 		for (j = 0; j < uj[b]; j++)
 			bc = bc * (ord - j) / (j + 1);
 		t[uk[b]] = bc * wd[(size_t)uk[b] * (DM_MAXDEG + 1) + ord - uj[b]];
-		sys_solve(s, NULL, t, dx);
+		sys_solve(s, NULL, t, dx, 1);
 		t[uk[b]] = 0;
 		/* x = dx / w, y = z = 0: C - C_old as a curve, w fixed. */
 		for (i = 0; i < n; i++) {
@@ -689,8 +682,8 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	 * into U by exact mode), the homogeneous solution Ph, and only what
 	 * the case needs besides (the input's homogeneous columns Ph0 when
 	 * rational or in rest mode, D in rest mode, f with forces, exact
-	 * mode's 4 n of work): with the curve's own 5 n, 12 n doubles for a
-	 * cubic by the penalty method, 20 n exactly.
+	 * mode's 6 n of work for three columns): with the curve's own 5 n,
+	 * 12 n doubles for a cubic by the penalty method, 22 n exactly.
 	 */
 	nh = 3 + rational;
 	keep0 = rational || o->rest;
@@ -702,7 +695,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	if (nf)
 		f = mem_zalloc(3 * (size_t)n, sizeof *f);
 	tgt = malloc((3 * (size_t)m + 1) * sizeof *tgt);
-	tt = malloc(((size_t)m + 1) * sizeof *tt);
+	tt = malloc((3 * (size_t)m + 1) * sizeof *tt);
 	est = calloc(3 * ((size_t)m + 1) * (DM_MAXDEG + 1), sizeof *est);
 	wd = calloc(((size_t)m + 1) * (DM_MAXDEG + 1), sizeof *wd);
 	if (!Ph || (keep0 && !Ph0) || (o->rest && !D) || (nf && !f) || !tgt || !tt || !est || !wd) {
@@ -760,16 +753,15 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	/* The penalty method factors H in place; exact mode keeps H. */
 	s.U = o->exact ? mem_alloc(len, sizeof *s.U) : s.H;
 	if (o->exact) {
-		s.work = mem_alloc(2 * (size_t)n, sizeof *s.work);
-		s.g = mem_alloc((size_t)n, sizeof *s.g);
-		s.y = mem_alloc((size_t)n, sizeof *s.y);
+		s.t1 = mem_alloc(SYS_COLS * (size_t)n, sizeof *s.t1);
+		s.t2 = mem_alloc(SYS_COLS * (size_t)n, sizeof *s.t2);
 	}
-	s.lam = malloc(((size_t)m + 1) * sizeof *s.lam);
-	s.dlam = malloc(((size_t)m + 1) * sizeof *s.dlam);
+	s.lam = malloc((SYS_COLS * (size_t)m + 1) * sizeof *s.lam);
+	s.dlam = malloc((SYS_COLS * (size_t)m + 1) * sizeof *s.dlam);
 	if (o->exact)
 		s.schur = malloc(((size_t)m * m + 1) * sizeof *s.schur);
 	if (!s.row || !s.H || !s.U || !s.lam || !s.dlam ||
-	    (o->exact && (!s.schur || !s.work || !s.g || !s.y))) {
+	    (o->exact && (!s.schur || !s.t1 || !s.t2))) {
 		dm_errf(e, c->file, c->line, "out of memory");
 		goto out;
 	}
@@ -890,7 +882,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 			tgt[k] = r->con[k].order == 0 ? r->con[k].w - wbar :
 			    col_deriv(n, p, c->U, Ph0 + 3 * (size_t)n, r->con[k].t, r->con[k].order);
 		coord(&s, NULL, tgt, o->rest ? Ph0 + 3 * (size_t)n : NULL, tt,
-		    column(D, n, 3), Ph + 3 * (size_t)n);
+		    column(D, n, 3), Ph + 3 * (size_t)n, 1);
 		for (i = 0; i < n; i++)
 			Ph[3 * (size_t)n + i] += wbar;
 		for (i = 0; i < n; i++)
@@ -986,13 +978,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 					    est[((size_t)k * (DM_MAXDEG + 1) + j) * 3 + cc]);
 				}
 			}
-		if (!o->exact)
-			penalty3(&s, f, tgt, o->rest ? Ph0 : NULL, D, Ph);
-		else
-			for (cc = 0; cc < 3; cc++)
-				coord(&s, column(f, n, cc), tgt + (size_t)cc * m,
-				    column(o->rest ? Ph0 : NULL, n, cc), tt, column(D, n, cc),
-				    Ph + (size_t)cc * n);
+		coord(&s, f, tgt, o->rest ? Ph0 : NULL, tt, D, Ph, 3);
 		r->iterations = iter + 1;
 		if (nu == 0)
 			break;
@@ -1089,9 +1075,8 @@ out:
 	if (s.U != s.H)
 		free(s.U);
 	free(s.H);
-	free(s.work);
-	free(s.g);
-	free(s.y);
+	free(s.t1);
+	free(s.t2);
 	free(s.lam);
 	free(s.dlam);
 	free(s.schur);
