@@ -1,0 +1,52 @@
+/*
+ * test_mem.c - the large-array allocator: sizes that overflow are refused,
+ * zeroed blocks are zero, and growth keeps every element it was asked to
+ * keep, through the switch from realloc to copying (2 MiB).
+ */
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "mem.h"
+
+#include "tap.h"
+
+int
+main(void)
+{
+	double *v = NULL, *w;
+	size_t cap = 0, n, i, bad = 0, steps = 0, big = 0;
+
+	ok(mem_alloc(SIZE_MAX / 2, 3) == NULL && mem_zalloc(SIZE_MAX / 8 + 1, 8) == NULL,
+	    "a size past SIZE_MAX is refused, not wrapped");
+	w = mem_zalloc((size_t)1 << 20, sizeof *w);
+	for (i = 0; w != NULL && i < (size_t)1 << 20; i++)
+		if (w[i] != 0)
+			bad++;
+	ok(w != NULL && bad == 0, "an 8 MB zeroed block is all zeros");
+	free(w);
+
+	/* Doublings from 64 to 2^22 doubles (32 MB), filled as they grow. */
+	for (n = 0; n < (size_t)1 << 22; n++) {
+		if (n == cap) {
+			cap = cap ? 2 * cap : 64;
+			if ((w = mem_grow(v, n, cap, sizeof *v)) == NULL)
+				break;
+			v = w;
+			steps++;
+			if (cap * sizeof *v >= ((size_t)2 << 20))
+				big++;
+			for (i = 0; i < n; i++)
+				if (v[i] != (double)i)
+					bad++;
+		}
+		v[n] = (double)n;
+	}
+	ok(n == (size_t)1 << 22 && bad == 0 && big >= 5,
+	    "%zu growths (%zu by copying) keep every element (%zu wrong)", steps, big, bad);
+	w = mem_grow(v, n, SIZE_MAX / 4, sizeof *v);
+	ok(w == NULL && v[n - 1] == (double)(n - 1),
+	    "a growth past SIZE_MAX fails and leaves the block as it was");
+	free(v);
+	return tap_done("test_mem");
+}
