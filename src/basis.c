@@ -123,37 +123,6 @@ basis_funs(int s, double u, int p, const double *U, double *N)
 }
 
 void
-basis_gaps(int s, int p, const double *U, double *g)
-{
-	int j, r;
-
-	/* A non-empty span lies inside every one of these gaps: none is 0. */
-	for (j = 1; j <= p; j++)
-		for (r = 0; r < j; r++)
-			*g++ = 1 / (U[s + r + 1] - U[s + 1 + r - j]);
-}
-
-void
-basis_funs_gaps(int s, double u, int p, const double *U, const double *g, double *N)
-{
-	double left[DM_MAXDEG + 1], right[DM_MAXDEG + 1], saved, temp;
-	int j, r;
-
-	N[0] = 1.0;
-	for (j = 1; j <= p; j++) {
-		left[j] = u - U[s + 1 - j];
-		right[j] = U[s + j] - u;
-		saved = 0.0;
-		for (r = 0; r < j; r++) {
-			temp = N[r] * *g++;
-			N[r] = saved + right[r + 1] * temp;
-			saved = left[j - r] * temp;
-		}
-		N[j] = saved;
-	}
-}
-
-void
 basis_ders(int s, double u, int p, int nd, const double *U, double *ders)
 {
 	double ndu[DM_MAXDEG + 1][DM_MAXDEG + 1], a[2][DM_MAXDEG + 1];

@@ -37,14 +37,6 @@ int find_span(int n, int p, double u, const double *U);
 
 /* A2.2: the p + 1 non-zero basis functions N[s-p..s] at u in span s. */
 void basis_funs(int s, double u, int p, const double *U, double *N);
-/*
- * The same for many parameters of one non-empty span: basis_gaps puts in
- * g the p (p + 1) / 2 reciprocals of the knot gaps U[s+r+1] - U[s+1+r-j]
- * (j = 1..p, r < j) that A2.2 divides by, which do not depend on u, and
- * basis_funs_gaps multiplies by them (equal to basis_funs to rounding).
- */
-void basis_gaps(int s, int p, const double *U, double *g);
-void basis_funs_gaps(int s, double u, int p, const double *U, const double *g, double *N);
 
 /*
  * A2.3: ders[k * (p + 1) + j] = k-th derivative of N[s-p+j] at u, for

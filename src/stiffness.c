@@ -4,6 +4,7 @@
  */
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 #include "basis.h"
 #include "dmlimits.h"
@@ -47,126 +48,235 @@ gauss_legendre(int m, double *x, double *w)
 		x[m / 2] = 0;
 }
 
-/* 1 / (U[hi] - U[lo]), or 0 for an empty support (the function is 0). */
-static double
-inv_gap(const double *U, int hi, int lo)
-{
-	double d = U[hi] - U[lo];
-
-	return d > 0 ? 1 / d : 0;
-}
-
 /* The terms of the element integrand: mass, stretching, bending. */
 enum { MASS = 1, STRETCH = 2, BEND = 4 };
 
-/* Room for the m = p + 1 values of a span at each of up to p + 1 points. */
+/*
+ * Spans worked on side by side.  Every step of the computation below is
+ * the same for each span of a group, so its innermost loops run over the
+ * group, where the compiler can keep four spans in a vector register each.
+ */
+#define LANES	4
+
+/* A lane array: one double per span of the group. */
+typedef double lane[LANES];
+
+/* 1 / d, or 0 for an empty support (the function is 0). */
+static double
+inv_gap(double d)
+{
+	return d > 0 ? 1 / d : 0;
+}
+
+/*
+ * The reciprocals of the knot gaps U[s+r+1] - U[s+1+r-j] (j = 1..d, r < j)
+ * that A2.2 (NURBS Book) divides by at degree d on span s: they do not
+ * depend on u, so a span's Gauss points share them.  For each span of a
+ * group, from its knot window W[k + p] = U[s + k], k = -p .. p + 1; a
+ * non-empty span lies inside every one of these gaps, so none is 0.
+ */
+static void
+lane_gaps(int d, int p, lane *restrict W, lane *restrict g)
+{
+	int j, r, l;
+
+	for (j = 1; j <= d; j++)
+		for (r = 0; r < j; r++, g++)
+			for (l = 0; l < LANES; l++)
+				(*g)[l] = 1 / (W[p + r + 1][l] - W[p + 1 + r - j][l]);
+}
+
+/*
+ * A2.2: the d + 1 non-zero basis functions of degree d at u[l] on each span
+ * of a group, multiplying by lane_gaps()' reciprocals where A2.2 divides.
+ */
+static void
+lane_basis(int d, int p, lane *restrict W, const double *restrict u,
+    lane *restrict g, lane *restrict N)
+{
+	lane left[DM_MAXDEG + 1], right[DM_MAXDEG + 1], saved;
+	double temp;
+	int j, r, l;
+
+	for (l = 0; l < LANES; l++)
+		N[0][l] = 1.0;
+	for (j = 1; j <= d; j++) {
+		for (l = 0; l < LANES; l++) {
+			left[j][l] = u[l] - W[p + 1 - j][l];
+			right[j][l] = W[p + j][l] - u[l];
+			saved[l] = 0.0;
+		}
+		for (r = 0; r < j; r++, g++)
+			for (l = 0; l < LANES; l++) {
+				temp = N[r][l] * (*g)[l];
+				N[r][l] = saved[l] + right[r + 1][l] * temp;
+				saved[l] = left[j - r][l] * temp;
+			}
+		for (l = 0; l < LANES; l++)
+			N[j][l] = saved[l];
+	}
+}
+
+/*
+ * Entry (i, j) of each span's element: the sum over the Gauss points q of
+ * the terms in use (row q of the tables at q m).
+ */
+static void
+element_entry(int terms, int g, int m, int i, int j, lane *restrict A0,
+    lane *restrict N0, lane *restrict A1, lane *restrict N1, lane *restrict A2,
+    lane *restrict N2, double *restrict e)
+{
+	lane sum;
+	int q, l;
+
+	for (l = 0; l < LANES; l++)
+		sum[l] = 0;
+	switch (terms) {
+	case STRETCH:
+		for (q = 0; q < g * m; q += m)
+			for (l = 0; l < LANES; l++)
+				sum[l] += A1[q + i][l] * N1[q + j][l];
+		break;
+	case STRETCH | BEND:
+		for (q = 0; q < g * m; q += m)
+			for (l = 0; l < LANES; l++)
+				sum[l] += A1[q + i][l] * N1[q + j][l] + A2[q + i][l] * N2[q + j][l];
+		break;
+	default:
+		for (q = 0; q < g * m; q += m)
+			for (l = 0; l < LANES; l++)
+				sum[l] += A0[q + i][l] * N0[q + j][l] + A1[q + i][l] * N1[q + j][l] +
+				    A2[q + i][l] * N2[q + j][l];
+	}
+	for (l = 0; l < LANES; l++)
+		e[l] = sum[l];
+}
+
+/* Room for a span's m = p + 1 values at each of up to p + 1 points. */
 #define TABLE	((DM_MAXDEG + 1) * (DM_MAXDEG + 1))
-/* Room for basis_gaps() of degree up to p. */
+/* Room for the gaps of degree up to p. */
 #define GAPS	(DM_MAXDEG * (DM_MAXDEG + 1) / 2 + 1)
 
 /*
  * The derivatives come from the lower-degree functions (NURBS Book eq.
  * 2.7): N'_{i,p} = p (N_{i,p-1} / (U_{i+p} - U_i) - N_{i+1,p-1} /
  * (U_{i+p+1} - U_{i+1})), applied once for N' and twice for N''.  With the
- * knot gaps of a span worked out once (their reciprocals, for A2.2 too:
- * basis_gaps), each Gauss point costs the A2.2 recurrences of degrees
- * p - 1 and p - 2 without a division, cheaper than A2.3 at degree p.
+ * knot gaps of a span worked out once (their reciprocals, for A2.2 too),
+ * each Gauss point costs the A2.2 recurrences of degrees p - 1 and p - 2
+ * without a division, cheaper than A2.3 at degree p.
  *
- * A span's values at all its Gauss points are tabulated first (row q,
- * N*[q m + j]); each element entry is then one sum over q kept in a
- * register.  Only the terms in use are summed: a term left out is exactly
- * 0, so the doubles added, and their order, are those of the full sum.
+ * The non-empty spans go LANES at a time, in order.  A group's values at
+ * all its Gauss points are tabulated first (row q, N*[q m + j]), then each
+ * element entry is one sum over q, and the elements are added to K span
+ * by span in order: every span's doubles, and the order they are added
+ * in, are those of working the spans one by one, so K does not depend on
+ * how they were grouped.  Only the terms in use are summed: a term left
+ * out is exactly 0.
  */
 void
 stiffness_add(int n, int p, const double *U, double alpha, double beta,
     double gamma, double *K)
 {
 	double gx[DM_MAXDEG + 1], gw[DM_MAXDEG + 1];
-	double c[DM_MAXDEG + 2], d[DM_MAXDEG + 2];
-	double g0[GAPS], g1[GAPS], g2[GAPS];
-	double L[DM_MAXDEG + 3], M[DM_MAXDEG + 3], D1[DM_MAXDEG + 3];
-	double N0[TABLE], N1[TABLE], N2[TABLE], A0[TABLE], A1[TABLE], A2[TABLE];
-	double a, b, h, u, wt, e, *Krow, *n1, *n2;
-	int g, s, q, i, j, m = p + 1;
+	lane W[2 * DM_MAXDEG + 2], c[DM_MAXDEG + 2], d[DM_MAXDEG + 2];
+	lane g0[GAPS], g1[GAPS], g2[GAPS];
+	lane L[DM_MAXDEG + 3], M[DM_MAXDEG + 3], D1[DM_MAXDEG + 3];
+	lane N0[TABLE], N1[TABLE], N2[TABLE], A0[TABLE], A1[TABLE], A2[TABLE];
+	lane E[TABLE], a, h, u, wt;
+	double *Krow;
+	int span[LANES], g, s, q, i, j, k, l, nl, m = p + 1;
 	int bend = beta != 0 && p >= 2, mass = gamma != 0;
 	int terms = (mass ? MASS : 0) | (alpha != 0 ? STRETCH : 0) | (bend ? BEND : 0);
 
 	g = mass ? p + 1 : p;
 	gauss_legendre(g, gx, gw);
-	/* Entries no span writes stay 0: c and d at their ends, unused terms. */
-	for (j = 0; j < DM_MAXDEG + 2; j++)
-		c[j] = d[j] = 0;
-	for (i = 0; i < g * m; i++)
-		N0[i] = N1[i] = N2[i] = A0[i] = A1[i] = A2[i] = 0;
-	for (j = 0; j < DM_MAXDEG + 3; j++)
-		L[j] = M[j] = D1[j] = 0;
-	for (s = p; s < n; s++) {
-		a = U[s];
-		b = U[s + 1];
-		if (!(b > a))
-			continue;	/* an empty span carries no element */
-		h = (b - a) / 2;
+	/* Entries no group writes stay 0: c and d at their ends, unused terms. */
+	memset(c, 0, sizeof c);
+	memset(d, 0, sizeof d);
+	memset(L, 0, sizeof L);
+	memset(M, 0, sizeof M);
+	memset(D1, 0, sizeof D1);
+	memset(N0, 0, sizeof N0);
+	memset(N2, 0, sizeof N2);
+	memset(A0, 0, sizeof A0);
+	memset(A2, 0, sizeof A2);
+	for (s = p; s < n;) {
+		/* The next LANES non-empty spans (fewer at the end). */
+		for (nl = 0; nl < LANES && s < n; s++)
+			if (U[s + 1] > U[s])
+				span[nl++] = s;
+		if (nl == 0)
+			break;
+		/* A short group's spare lanes repeat its first span, unused. */
+		for (l = 0; l < LANES; l++) {
+			const double *w = U + span[l < nl ? l : 0] - p;
+
+			for (k = 0; k < 2 * p + 2; k++)
+				W[k][l] = w[k];
+		}
 		/*
-		 * Function j of the span is N_{s-p+j}: its degree p - 1 part
+		 * Function j of a span is N_{s-p+j}: its degree p - 1 part
 		 * N_{s-p+j,p-1} has support [U[s-p+j], U[s+j]], its degree
 		 * p - 2 part N_{s-p+j,p-2} [U[s-p+j], U[s+j-1]].
 		 */
+		for (l = 0; l < LANES; l++) {
+			a[l] = W[p][l];
+			h[l] = (W[p + 1][l] - W[p][l]) / 2;
+		}
 		for (j = 1; j <= p; j++)
-			c[j] = inv_gap(U, s + j, s - p + j);
+			for (l = 0; l < LANES; l++)
+				c[j][l] = inv_gap(W[p + j][l] - W[j][l]);
 		for (j = 2; bend && j <= p; j++)
-			d[j] = inv_gap(U, s + j - 1, s - p + j);
-		basis_gaps(s, p - 1, U, g1);
+			for (l = 0; l < LANES; l++)
+				d[j][l] = inv_gap(W[p + j - 1][l] - W[j][l]);
+		lane_gaps(p - 1, p, W, g1);
 		if (bend)
-			basis_gaps(s, p - 2, U, g2);
+			lane_gaps(p - 2, p, W, g2);
 		if (mass)
-			basis_gaps(s, p, U, g0);
+			lane_gaps(p, p, W, g0);
 		for (q = 0; q < g; q++) {
-			u = a + h * (gx[q] + 1);
-			wt = h * gw[q];
-			n1 = N1 + q * m;
-			n2 = N2 + q * m;
+			lane *n0 = N0 + q * m, *n1 = N1 + q * m, *n2 = N2 + q * m;
+
+			for (l = 0; l < LANES; l++) {
+				u[l] = a[l] + h[l] * (gx[q] + 1);
+				wt[l] = h[l] * gw[q];
+			}
 			/* L[j] = N_{s-p+j,p-1}, nonzero for j = 1..p. */
-			basis_funs_gaps(s, u, p - 1, U, g1, L + 1);
+			lane_basis(p - 1, p, W, u, g1, L + 1);
 			for (j = 0; j < m; j++)
-				n1[j] = p * (c[j] * L[j] - c[j + 1] * L[j + 1]);
+				for (l = 0; l < LANES; l++)
+					n1[j][l] = p * (c[j][l] * L[j][l] - c[j + 1][l] * L[j + 1][l]);
 			if (bend) {
 				/* M[j] = N_{s-p+j,p-2}, nonzero for j = 2..p. */
-				basis_funs_gaps(s, u, p - 2, U, g2, M + 2);
+				lane_basis(p - 2, p, W, u, g2, M + 2);
 				for (j = 1; j <= p; j++)
-					D1[j] = (p - 1) * (d[j] * M[j] - d[j + 1] * M[j + 1]);
+					for (l = 0; l < LANES; l++)
+						D1[j][l] = (p - 1) * (d[j][l] * M[j][l] - d[j + 1][l] * M[j + 1][l]);
 				for (j = 0; j < m; j++)
-					n2[j] = p * (c[j] * D1[j] - c[j + 1] * D1[j + 1]);
+					for (l = 0; l < LANES; l++)
+						n2[j][l] = p * (c[j][l] * D1[j][l] - c[j + 1][l] * D1[j + 1][l]);
 			}
 			if (mass)
-				basis_funs_gaps(s, u, p, U, g0, N0 + q * m);
+				lane_basis(p, p, W, u, g0, n0);
 			for (j = 0; j < m; j++)
-				A1[q * m + j] = wt * alpha * n1[j];
+				for (l = 0; l < LANES; l++)
+					A1[q * m + j][l] = wt[l] * alpha * n1[j][l];
 			for (j = 0; bend && j < m; j++)
-				A2[q * m + j] = wt * beta * n2[j];
+				for (l = 0; l < LANES; l++)
+					A2[q * m + j][l] = wt[l] * beta * n2[j][l];
 			for (j = 0; mass && j < m; j++)
-				A0[q * m + j] = wt * gamma * N0[q * m + j];
+				for (l = 0; l < LANES; l++)
+					A0[q * m + j][l] = wt[l] * gamma * n0[j][l];
 		}
-		for (i = 0; i < m; i++) {
-			Krow = K + (size_t)(s - p + i) * (size_t)m;
-			for (j = i; j < m; j++) {
-				e = 0;
-				switch (terms) {
-				case STRETCH:
-					for (q = 0; q < g * m; q += m)
-						e += A1[q + i] * N1[q + j];
-					break;
-				case STRETCH | BEND:
-					for (q = 0; q < g * m; q += m)
-						e += A1[q + i] * N1[q + j] + A2[q + i] * N2[q + j];
-					break;
-				default:
-					for (q = 0; q < g * m; q += m)
-						e += A0[q + i] * N0[q + j] + A1[q + i] * N1[q + j] +
-						    A2[q + i] * N2[q + j];
-				}
-				Krow[j - i] += e;
+		for (i = 0; i < m; i++)
+			for (j = i; j < m; j++)
+				element_entry(terms, g, m, i, j, A0, N0, A1, N1, A2, N2, E[i * m + j]);
+		for (l = 0; l < nl; l++)
+			for (i = 0; i < m; i++) {
+				Krow = K + (size_t)(span[l] - p + i) * (size_t)m;
+				for (j = i; j < m; j++)
+					Krow[j - i] += E[i * m + j][l];
 			}
-		}
 	}
 }
 

@@ -41,7 +41,6 @@ check_at(int n, int p, double u, const double *U, int kmax, double *worst_val,
     double *worst_der)
 {
 	double N[DM_MAXDEG + 1], ders[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)];
-	double Ng[DM_MAXDEG + 1], gaps[DM_MAXDEG * (DM_MAXDEG + 1) / 2];
 	double sum, scale, err;
 	int s = find_span(n, p, u, U), i, j, k, good = 1;
 
@@ -50,8 +49,6 @@ check_at(int n, int p, double u, const double *U, int kmax, double *worst_val,
 		return 0;
 	}
 	basis_funs(s, u, p, U, N);
-	basis_gaps(s, p, U, gaps);
-	basis_funs_gaps(s, u, p, U, gaps, Ng);
 	basis_ders(s, u, p, kmax, U, ders);
 	ref_ders(n, p, kmax, u, U, R);
 	sum = 0.0;
@@ -61,10 +58,6 @@ check_at(int n, int p, double u, const double *U, int kmax, double *worst_val,
 		if (!(N[j] >= 0.0) || u < U[i] || u > U[i + p + 1])
 			good = 0;
 		err = fabs(N[j] - R[i]);
-		if (err > *worst_val)
-			*worst_val = err;
-		/* the same by the span's reciprocal gaps (basis_funs_gaps) */
-		err = fabs(Ng[j] - R[i]);
 		if (err > *worst_val)
 			*worst_val = err;
 		/* A2.2 and A2.3 give the same function values */
@@ -140,7 +133,7 @@ test_random_vectors(void)
 			 * wrong coefficient (>= 1/p).
 			 */
 			ok(good && worst_val <= 8 * (p + 1) * EPS && worst_der <= 1e-10,
-			    "%s knots, degree %d: unity, >= 0, support, ders vs eq. 2.9, with and without gaps (val err %.2g, der err %.2g)",
+			    "%s knots, degree %d: unity, >= 0, support, ders vs eq. 2.9 (val err %.2g, der err %.2g)",
 			    kind_name[kind], p, worst_val, worst_der);
 		}
 	}

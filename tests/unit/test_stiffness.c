@@ -75,10 +75,16 @@ main(void)
 	{
 		static const double U1[] = { 0, 0, 0, 0, 0.3, 0.7, 1, 1, 1, 1 };
 		static const double U2[] = { 0, 0, 0, 0, 0.1, 0.25, 0.25, 0.6, 0.9, 1.5, 1.5, 1.5, 1.5 };
-		struct { const double *U; int n, p; } cs[] = { { U1, 6, 3 }, { U2, 9, 3 } };
+		/* Spans in groups of four, short groups, empty spans, degrees 2 to 5. */
+		static const double U3[] = { 0, 0, 0, 0.05, 0.2, 0.2, 0.35, 0.5, 0.6, 0.8, 0.9, 1, 1, 1 };
+		static const double U4[] = { 0, 0, 0, 0, 0, 0, 0.1, 0.15, 0.3, 0.3, 0.3, 0.45, 0.5,
+		    0.7, 0.85, 0.95, 1, 1, 1, 1, 1, 1 };
+		struct { const double *U; int n, p; } cs[] = {
+			{ U1, 6, 3 }, { U2, 9, 3 }, { U3, 11, 2 }, { U4, 16, 5 },
+		};
 		int c;
 
-		for (c = 0; c < 2; c++) {
+		for (c = 0; c < 4; c++) {
 			int n = cs[c].n, p = cs[c].p, i, j;
 			const double *U = cs[c].U;
 			double *K = calloc(n * (p + 1), sizeof *K), err = 0, scale = 0, e0 = 0;
