@@ -137,8 +137,8 @@ schur_solve(const double *R, int m, int q, double *x)
 
 /*
  * S = B H^-1 B^T, a banded solve per constraint (three to a pass): O(m n p)
- * time, O(n + m^2) memory.  A singular S means dependent or conflicting constraints: name
- * the failing one and the earlier one it leans on most.
+ * time, O(n + m^2) memory.  A singular S means dependent or conflicting
+ * constraints: name the failing one and the earlier one it leans on most.
  */
 static int
 schur_build(struct sys *s, const struct solve_con *con, struct dm_err *e)
