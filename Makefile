@@ -1,65 +1,116 @@
 # dm - direct manipulation of B-spline and NURBS curves.
 #
-# Every src/dm*.c is a tool (bin/dmNAME); every other src/*.c belongs to
-# the internal library build/libdm.a.  tests/unit/test_*.c are C unit tests,
+# Layout (README, "Layout"): every src/dm*.c is a tool (bin/dmNAME), linked
+# with src/cli.c (the tools' shared layer) and the library build/libdm.a,
+# which is every src/lib/LAYER/*.c.  tests/unit/test_*.c are C unit tests,
 # tests/*.bats the tool tests.  New modules and tools need no edit here.
+#
+# The layers and what each may include (LAYER_USES): a file sees only the
+# headers of its own layer and of the layers named here, by its include
+# path, so an include against the direction of the layers fails to
+# compile.  "make layers" proves it (part of make check).
 
 CC	= cc
 CFLAGS	= -std=c11 -O2 -Wall -Wextra -Wpedantic
-CPPFLAGS = -D_POSIX_C_SOURCE=200809L -iquote src
+CPPFLAGS = -D_POSIX_C_SOURCE=200809L
 LDLIBS	= -lm
 PREFIX	= /usr/local
+BINDIR	= $(PREFIX)/bin
 MANDIR	= $(PREFIX)/share/man
+DATADIR	= $(PREFIX)/share/dm
+INSTALL	= install
 B	= build
 BIN	= bin
+VERSION	= 0.2
+
+LAYER_USES = base:base geom:geom,base model:model,geom,base \
+	ops:ops,model,geom,base io:io,model,geom,base
+comma	= ,
+LAYERS	= $(foreach r, $(LAYER_USES), $(firstword $(subst :, ,$(r))))
+uses	= $(subst $(comma), ,$(patsubst $(1):%,%,$(filter $(1):%,$(LAYER_USES))))
+iquote	= $(foreach l, $(1), -iquote src/lib/$(l))
+# The tools and the tests see every layer and src/ itself.
+TOOLCPP	= $(CPPFLAGS) -iquote src $(call iquote, $(LAYERS))
 
 TOOLSRC	= $(wildcard src/dm*.c)
-LIBSRC	= $(filter-out $(TOOLSRC), $(wildcard src/*.c))
+LIBSRC	= $(foreach l, $(LAYERS), $(wildcard src/lib/$(l)/*.c))
 TOOLS	= $(patsubst src/%.c, $(BIN)/%, $(TOOLSRC))
 LIBOBJ	= $(patsubst src/%.c, $(B)/%.o, $(LIBSRC))
+CLIOBJ	= $(B)/cli.o
 LIB	= $(B)/libdm.a
 UNITSRC	= $(wildcard tests/unit/test_*.c)
 UNITS	= $(patsubst tests/unit/%.c, $(B)/%, $(UNITSRC))
-HDR	= $(wildcard src/*.h) $(wildcard tests/unit/*.h)
+DEPS	= $(LIBOBJ:.o=.d) $(patsubst src/%.c, $(B)/%.d, $(TOOLSRC)) $(CLIOBJ:.o=.d) $(UNITS:=.d)
 
 all: $(TOOLS)
 
-$(B)/%.o: src/%.c $(HDR)
-	@mkdir -p $(B)
-	$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<
+# A library object: its layer is the first folder under src/lib/.
+$(B)/lib/%.o: src/lib/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(call iquote, $(call uses,$(firstword $(subst /, ,$*)))) $(CFLAGS) -MMD -MP -c -o $@ $<
+
+$(B)/%.o: src/%.c
+	@mkdir -p $(@D)
+	$(CC) $(TOOLCPP) $(CFLAGS) -MMD -MP -c -o $@ $<
 
 $(LIB): $(LIBOBJ)
 	rm -f $@
 	ar rcs $@ $(LIBOBJ)
 
-$(BIN)/%: $(B)/%.o $(LIB)
+$(BIN)/%: $(B)/%.o $(CLIOBJ) $(LIB)
 	@mkdir -p $(BIN)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(CLIOBJ) $(LIB) $(LDLIBS)
 
-$(B)/test_%: tests/unit/test_%.c $(LIB) $(HDR)
-	$(CC) $(CPPFLAGS) -iquote tests/unit $(CFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS)
+$(B)/test_%: tests/unit/test_%.c $(CLIOBJ) $(LIB)
+	$(CC) $(TOOLCPP) -iquote tests/unit $(CFLAGS) $(LDFLAGS) -MMD -MP -o $@ $< $(CLIOBJ) $(LIB) $(LDLIBS)
 
-# The test suite: C unit tests, then the bats tests of the tools; both
-# run even when the first fails, so one report shows every failure.
+-include $(DEPS)
+
+# The test suite: the layer rules, the C unit tests, then the bats tests
+# of the tools; all run even when one fails, so one report shows every
+# failure.  bats comes from the machine, or from tests/need-bats, which
+# puts it into $(B)/bats without touching the system.
 check: all $(UNITS)
-	@sh tests/need-bats
-	@st=0; sh tests/run-units $(UNITS) || st=1; \
-	BIN=$(CURDIR)/$(BIN) bats tests || st=1; exit $$st
+	@st=0; $(MAKE) -s layers || st=1; \
+	sh tests/run-units $(UNITS) || st=1; \
+	bats=$$(sh tests/need-bats $(B)) && \
+	BIN=$(CURDIR)/$(BIN) $$bats tests || st=1; exit $$st
+
+# The layer rules, proved: tests/layers compiles every header of the
+# library from every layer, with the layer's include path.
+layers:
+	@sh tests/layers "$(CC) $(CPPFLAGS) $(CFLAGS)" $(B)/layers $(LAYER_USES)
+
+# What tests/fuzz/build and the benchmarks compile tools and tests with.
+print-toolcpp:
+	@echo $(TOOLCPP)
 
 install: all
-	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man5
-	cp $(TOOLS) $(DESTDIR)$(PREFIX)/bin/
-	cp man/*.1 $(DESTDIR)$(MANDIR)/man1/
-	cp man/*.5 $(DESTDIR)$(MANDIR)/man5/
+	$(INSTALL) -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man5
+	$(INSTALL) -m 755 $(TOOLS) $(DESTDIR)$(BINDIR)
+	$(INSTALL) -m 644 man/*.1 $(DESTDIR)$(MANDIR)/man1
+	$(INSTALL) -m 644 man/*.5 $(DESTDIR)$(MANDIR)/man5
+
+uninstall:
+	rm -f $(patsubst $(BIN)/%, $(DESTDIR)$(BINDIR)/%, $(TOOLS))
+	rm -f $(patsubst man/%, $(DESTDIR)$(MANDIR)/man1/%, $(wildcard man/*.1))
+	rm -f $(patsubst man/%, $(DESTDIR)$(MANDIR)/man5/%, $(wildcard man/*.5))
+
+# A tarball of what git tracks, which builds and passes make check when
+# unpacked (tests/dist.bats checks that).
+dist:
+	@mkdir -p $(B)
+	git archive --format=tar.gz --prefix=dm-$(VERSION)/ -o $(B)/dm-$(VERSION).tar.gz HEAD
+	@echo $(B)/dm-$(VERSION).tar.gz
 
 lint:
 	mandoc -Tlint -W warning man/*
 
-# Regenerate the power-of-ten table of num.c (src/gen/numtab.c makes it).
+# Regenerate the power-of-ten table of num.c (src/lib/base/gen/numtab.c makes it).
 numtab:
 	@mkdir -p $(B)
-	$(CC) $(CFLAGS) -o $(B)/numtab src/gen/numtab.c
-	$(B)/numtab > src/numtab.h
+	$(CC) $(CFLAGS) -o $(B)/numtab src/lib/base/gen/numtab.c
+	$(B)/numtab > src/lib/base/numtab.h
 
 # Benchmarks (never timed tests): tests/bench/*.sh, figures on stdout.
 bench: all
@@ -84,8 +135,8 @@ figures: all
 clean:
 	rm -rf build build-* bin out
 
-.PHONY: numtab all check check-full install lint bench demo interop figures clean
-.SECONDARY: $(LIBOBJ)
+.PHONY: numtab all check check-full layers print-toolcpp install uninstall dist lint bench demo interop figures clean
+.SECONDARY: $(LIBOBJ) $(CLIOBJ) $(patsubst src/%.c, $(B)/%.o, $(TOOLSRC))
 
 # Hardening (issue 7).  make asan: the tools and unit tests built with
 # AddressSanitizer and UBSan into build-asan/; make asan-check: the whole

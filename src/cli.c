@@ -1,3 +1,9 @@
+/*
+ * cli.c - what the tools' main()s share: their diagnostics, their exits,
+ * the parsing of option arguments and the read-transform-write run.  The
+ * tools' layer, above the library: only here and in the tools may a
+ * function print or exit.
+ */
 #include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -5,7 +11,9 @@
 #include <string.h>
 
 #include "cli.h"
+#include "format.h"
 #include "num.h"
+#include "out.h"
 
 static const char *prog = "dm";
 
@@ -99,4 +107,25 @@ cli_doubles(const char *s, int n, double *x)
 		s = comma + 1;
 	}
 	return 0;
+}
+
+int
+cli_run(const char *in, const char *out, dm_transform *fn, const void *opts,
+    struct dm_err *e)
+{
+	struct dm_doc doc, res;
+	struct dm_out o;
+	int rc = -1;
+
+	if (dm_read_path(in, &doc, e) < 0)
+		return -1;
+	if (fn(&doc, opts, &res, e) == 0) {
+		if (out_open(&o, out, e) == 0) {
+			dm_write_doc(&o, &res);
+			rc = out_close(&o, 1, e);
+		}
+		dm_doc_free(&res);
+	}
+	dm_doc_free(&doc);
+	return rc;
 }

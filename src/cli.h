@@ -7,6 +7,7 @@
 #ifndef DM_CLI_H
 #define DM_CLI_H
 
+#include "doc.h"
 #include "err.h"
 
 enum { EXIT_BADINPUT = 1, EXIT_USAGE = 2 };
@@ -37,5 +38,23 @@ int cli_double(const char *s, double *x);
 int cli_int(const char *s, long min, long max, long *v);
 /* Exactly n numbers separated by commas: "1,2,3". */
 int cli_doubles(const char *s, int n, double *x);
+
+/*
+ * What a filter tool does: read the dm(5) stream in (NULL or "-": standard
+ * input), transform it with fn and its options, write the result to out
+ * (NULL or "-": standard output, else replaced atomically), or nothing on
+ * an error.  0, or -1 with e filled.
+ */
+int cli_run(const char *in, const char *out, dm_transform *fn, const void *opts,
+    struct dm_err *e);
+
+/*
+ * What a filter tool does: read the dm(5) stream in (NULL or "-": standard
+ * input), transform it with fn and its options, write the result to out
+ * (NULL or "-": standard output, else replaced atomically), or nothing on
+ * an error.  0, or -1 with e filled.
+ */
+int cli_run(const char *in, const char *out, dm_transform *fn, const void *opts,
+    struct dm_err *e);
 
 #endif

@@ -10,7 +10,9 @@
 #include "cli.h"
 #include "dmlimits.h"
 #include "format.h"
+#include "invert.h"
 #include "num.h"
+#include "params.h"
 
 static const char usage_text[] =
     "dmeval [-u] [-d K] [-n N | -n NU,NV] [-t T]... [-f FILE] [-p X,Y,Z]...\n"

@@ -6,31 +6,22 @@
 
 #include "cli.h"
 #include "extrude.h"
-#include "format.h"
-#include "sweep.h"
 
 static const char usage_text[] = "dmextrude -d DX,DY,DZ [-o FILE] [FILE]";
-
-static int
-extrude(const struct dm_curve *c, const void *arg, struct dm_surface *s,
-    struct dm_err *e)
-{
-	return extrude_curve(c, arg, s, e);
-}
 
 int
 main(int argc, char *argv[])
 {
 	struct dm_err e;
 	const char *outpath = NULL;
-	double d[3];
+	struct extrude_opts x;
 	int ch, have_d = 0;
 
 	cli_init("dmextrude");
 	while ((ch = getopt(argc, argv, "d:o:h")) != -1) {
 		switch (ch) {
 		case 'd':
-			if (cli_doubles(optarg, 3, d) < 0)
+			if (cli_doubles(optarg, 3, x.d) < 0)
 				cli_usage(usage_text, "-d %s: not DX,DY,DZ", optarg);
 			have_d = 1;
 			break;
@@ -50,10 +41,10 @@ main(int argc, char *argv[])
 		cli_usage(usage_text, "-d DX,DY,DZ is required");
 	if (argc > 1)
 		cli_usage(usage_text, "one input file at most");
-	if (extrude_check(d, &e) < 0)
+	if (extrude_check(x.d, &e) < 0)
 		cli_fail(&e);
 
-	if (sweep_run(argc ? argv[0] : NULL, outpath, extrude, d, &e) < 0)
+	if (cli_run(argc ? argv[0] : NULL, outpath, extrude_doc, &x, &e) < 0)
 		cli_fail(&e);
 	return 0;
 }

@@ -7,16 +7,10 @@
 #include <unistd.h>
 
 #include "cli.h"
-#include "format.h"
 #include "revolve.h"
-#include "sweep.h"
 
 static const char usage_text[] =
     "dmrevolve [-a x|y|z | -A X,Y,Z,DX,DY,DZ] [-t DEGREES] [-o FILE] [FILE]";
-
-struct axis {
-	double o[3], d[3], degrees;
-};
 
 static void
 usage(const char *fmt, const char *arg)
@@ -24,19 +18,10 @@ usage(const char *fmt, const char *arg)
 	cli_usage(usage_text, fmt, arg);
 }
 
-static int
-revolve(const struct dm_curve *c, const void *arg, struct dm_surface *s,
-    struct dm_err *e)
-{
-	const struct axis *a = arg;
-
-	return revolve_curve(c, a->o, a->d, a->degrees, s, e);
-}
-
 int
 main(int argc, char *argv[])
 {
-	struct axis ax = {{0, 0, 0}, {0, 1, 0}, 360};
+	struct revolve_opts ax = {{0, 0, 0}, {0, 1, 0}, 360};
 	struct dm_err e;
 	const char *outpath = NULL;
 	double v[6];
@@ -83,7 +68,7 @@ main(int argc, char *argv[])
 	if (revolve_check(ax.o, ax.d, ax.degrees, &e) < 0)
 		cli_fail(&e);
 
-	if (sweep_run(argc ? argv[0] : NULL, outpath, revolve, &ax, &e) < 0)
+	if (cli_run(argc ? argv[0] : NULL, outpath, revolve_doc, &ax, &e) < 0)
 		cli_fail(&e);
 	return 0;
 }

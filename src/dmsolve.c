@@ -202,7 +202,7 @@ main(int argc, char *argv[])
 		cli_fail(&e);
 	now(t1);
 
-	if (solve_records_placed(&doc, &e) < 0)
+	if (dm_doc_placed(&doc, &e) < 0)
 		cli_fail(&e);
 	/* Each curve gets its own records, then those of the -c files. */
 	rep = calloc((size_t)doc.nobj + 1, sizeof *rep);

@@ -73,7 +73,7 @@ main(int argc, char *argv[])
 	if (dm_read_path(argc == 1 ? argv[0] : "-", &doc, &e) < 0)
 		cli_fail(&e);
 
-	if (solve_records_placed(&doc, &e) < 0)
+	if (dm_doc_placed(&doc, &e) < 0)
 		cli_fail(&e);
 	/* Compute every block first: nothing is written when a curve fails. */
 	ks = calloc((size_t)doc.nobj + 1, sizeof *ks);

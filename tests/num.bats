@@ -20,10 +20,10 @@ line_curve() {
 	printf 'curve l\ndegree 1\ncp %s\ncp %s\nend\n' "$1" "$2" > "$T/l.dm"
 }
 
-@test "src/numtab.h is what src/gen/numtab.c generates" {
-	cc -std=c11 -o "$T/numtab" "$ROOT/src/gen/numtab.c"
+@test "numtab.h is what its generator makes" {
+	cc -std=c11 -o "$T/numtab" "$ROOT/src/lib/base/gen/numtab.c"
 	"$T/numtab" > "$T/numtab.h"
-	cmp "$T/numtab.h" "$ROOT/src/numtab.h"
+	cmp "$T/numtab.h" "$ROOT/src/lib/base/numtab.h"
 }
 
 @test "every spelling of a number reads exactly and prints shortest" {

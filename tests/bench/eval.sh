@@ -8,7 +8,7 @@ cd "$(dirname "$0")/../.."
 tmp=${TMPDIR:-/tmp}/dm-bench-eval.$$
 mkdir -p "$tmp"
 trap 'rm -rf "$tmp"' EXIT
-cc -std=c11 -O2 -D_POSIX_C_SOURCE=200809L -iquote src -o "$tmp/eval_only" \
+cc -std=c11 -O2 $(make -s print-toolcpp) -o "$tmp/eval_only" \
 	tests/bench/eval_only.c build/libdm.a -lm
 awk 'BEGIN { n = 1000; print "curve bench"; print "degree 3";
 	for (i = 0; i < n; i++) printf "cp %.6f %.6f %.6f\n", i / 10, sin(i / 7), cos(i / 13);

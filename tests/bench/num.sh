@@ -3,7 +3,7 @@
 # control points, whole process, output to /dev/null, beside printf_eval,
 # which does the same job with printf("%.17g"), and beside dmeval linked
 # with num_libc.c (printf and strtod behind num.h); dmsolve on 10^6
-# control points, its read and write phases (DM_TIMING) with src/num.c
+# control points, its read and write phases (DM_TIMING) with src/lib/base/num.c
 # and with num_libc.c; nanoseconds per number of num_format / num_parse
 # beside snprintf / strtod (num_micro).
 set -e
@@ -11,7 +11,7 @@ cd "$(dirname "$0")/../.."
 tmp=${TMPDIR:-/tmp}/dm-bench-num.$$
 mkdir -p "$tmp"
 trap 'rm -rf "$tmp"' EXIT
-CC="cc -std=c11 -O2 -D_POSIX_C_SOURCE=200809L -iquote src"
+CC="cc -std=c11 -O2 $(make -s print-toolcpp)"
 for p in printf_eval num_micro; do
 	$CC -o "$tmp/$p" tests/bench/$p.c build/libdm.a -lm
 done
@@ -19,7 +19,7 @@ done
 # the library's num.o is never linked
 $CC -c -o "$tmp/num_libc.o" tests/bench/num_libc.c
 for t in dmeval dmsolve; do
-	$CC -o "$tmp/${t}_libc" src/$t.c "$tmp/num_libc.o" build/libdm.a -lm
+	$CC -o "$tmp/${t}_libc" src/$t.c "$tmp/num_libc.o" build/cli.o build/libdm.a -lm
 done
 awk 'BEGIN { n = 1000; print "curve bench"; print "degree 3";
 	for (i = 0; i < n; i++)
@@ -80,8 +80,8 @@ s_dm=$(io bin/dmsolve)
 s_lc=$(io "$tmp/dmsolve_libc")
 echo "$s_dm $s_lc $N" | awk '{
 	printf "dmsolve -a 1 -b 0, %d control points, CPU seconds read / solve / write:\n", $9
-	printf "  src/num.c:   %.3f / %.3f / %.3f\n", $1, $2, $3
+	printf "  num.c:       %.3f / %.3f / %.3f\n", $1, $2, $3
 	printf "  num_libc.c:  %.3f / %.3f / %.3f\n", $5, $6, $7
-	printf "  read %.1fx, write %.1fx, read + write %.1fx faster with src/num.c (target 3x)\n",
+	printf "  read %.1fx, write %.1fx, read + write %.1fx faster with src/lib/base/num.c (target 3x)\n",
 	    $5 / $1, $7 / $3, ($5 + $7) / ($1 + $3) }'
 "$tmp/num_micro"

@@ -1,7 +1,7 @@
 /*
  * num_libc - num.h done the usual way, for comparison only: printf("%.17g")
  * to print and strtod to read (behind the same syntax check).  num.sh links
- * a tool with it in place of src/num.c to time the tool's number I/O both
+ * a tool with it in place of src/lib/base/num.c to time the tool's number I/O both
  * ways.  Not shortest (%.17g), but every number reads back.
  */
 #include <errno.h>

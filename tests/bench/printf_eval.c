@@ -2,7 +2,7 @@
  * printf_eval - the job of "dmeval -n N FILE" done the usual way: the same
  * curve read the same way, the same N parameters, the same curve_point,
  * then printf("%.17g") per number.  tests/bench/num.sh times it beside
- * dmeval; the difference is the number printing (src/num.c, src/out.c).
+ * dmeval; the difference is the number printing (src/lib/base/num.c, src/lib/io/out.c).
  */
 #include <stdio.h>
 #include <stdlib.h>

@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "format.h"
+#include "invert.h"
 
 int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size);
 

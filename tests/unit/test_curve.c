@@ -20,6 +20,7 @@
 
 #include "basis.h"
 #include "curve.h"
+#include "invert.h"
 #include "dmlimits.h"
 #include "refbasis.h"
 #include "tap.h"

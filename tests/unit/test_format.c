@@ -26,6 +26,7 @@
 #include "format.h"
 #include "num.h"
 #include "out.h"
+#include "params.h"
 #include "tap.h"
 
 static char tmpdir[] = "/tmp/test_format.XXXXXX";

@@ -10,6 +10,7 @@
 
 #include "basis.h"
 #include "dmlimits.h"
+#include "quadrature.h"
 #include "stiffness.h"
 
 #include "brute.h"

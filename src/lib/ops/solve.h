@@ -25,7 +25,7 @@
 
 #include "curve.h"
 #include "err.h"
-#include "format.h"
+#include "doc.h"
 
 /* Most constraints in exact mode: the Schur complement is a dense m x m. */
 #define DM_MAXEXACT	1000
@@ -93,12 +93,5 @@ int solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
     const struct dm_record *const *rec, int nrec, const struct solve_opts *o,
     struct solve_report *r, struct dm_err *e);
 void solve_report_free(struct solve_report *r);
-
-/*
- * In a stream a record applies to the curve before it (dm(5)): -1 with e
- * filled when doc has records before any curve (loose records belong in
- * a dmsolve -c file).
- */
-int solve_records_placed(const struct dm_doc *doc, struct dm_err *e);
 
 #endif

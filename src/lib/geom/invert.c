@@ -17,7 +17,7 @@
 #include <float.h>
 #include <math.h>
 
-#include "curve.h"
+#include "invert.h"
 
 /* Samples per non-empty knot span: f has at most 2p - 1 roots on a piece. */
 #define SAMPLES_PER_SPAN(p) (4 * (p) + 4)

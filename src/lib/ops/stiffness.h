@@ -22,14 +22,6 @@
 #define DM_BETA		1.0
 
 /*
- * The m-point Gauss-Legendre rule on [-1, 1], 1 <= m <= DM_MAXDEG + 1:
- * nodes x (ascending) and weights w, by Newton's method on the Legendre
- * polynomial P_m (three-term recurrence).  Exact for polynomials of degree
- * 2m - 1.
- */
-void gauss_legendre(int m, double *x, double *w);
-
-/*
  * Add alpha int N'N' + beta int N''N'' + gamma int N N to the upper band K
  * (n * (p + 1) numbers, see band.h), element by element: one element per
  * non-empty knot span, Gauss-Legendre with p points when gamma is 0 (the

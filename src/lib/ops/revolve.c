@@ -138,3 +138,19 @@ revolve_curve(const struct dm_curve *c, const double o[3], const double d[3],
 	}
 	return 0;
 }
+
+static int
+revolve_one(const struct dm_curve *c, const void *arg, struct dm_surface *s,
+    struct dm_err *e)
+{
+	const struct revolve_opts *a = arg;
+
+	return revolve_curve(c, a->o, a->d, a->degrees, s, e);
+}
+
+int
+revolve_doc(const struct dm_doc *in, const void *opts, struct dm_doc *out,
+    struct dm_err *e)
+{
+	return sweep_doc(in, revolve_one, opts, out, e);
+}

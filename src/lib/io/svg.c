@@ -11,6 +11,7 @@
 #include "basis.h"
 #include "curve.h"
 #include "dmlimits.h"
+#include "invert.h"
 #include "surface.h"
 #include "svg.h"
 

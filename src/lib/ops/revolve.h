@@ -6,6 +6,7 @@
 #define DM_REVOLVE_H
 
 #include "curve.h"
+#include "doc.h"
 #include "err.h"
 #include "surface.h"
 
@@ -28,5 +29,16 @@ int revolve_curve(const struct dm_curve *c, const double o[3], const double d[3]
 /* 0, or -1 with e filled when revolve_curve would refuse o, d, degrees. */
 int revolve_check(const double o[3], const double d[3], double degrees,
     struct dm_err *e);
+
+/* The axis and the angle of a revolution, as revolve_curve takes them. */
+struct revolve_opts {
+	double o[3], d[3], degrees;
+};
+
+/*
+ * The dm_transform (doc.h) of dmrevolve: every curve of in revolved by
+ * revolve_curve with the struct revolve_opts opts; see sweep_doc.
+ */
+dm_transform revolve_doc;
 
 #endif

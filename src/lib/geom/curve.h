@@ -9,20 +9,33 @@
 #include "err.h"
 
 /*
+ * What every object (curve or surface) starts with, in this order, so a
+ * document can name any object through one type (model/doc.h): its name
+ * (malloc'd and owned by the object, NULL when it has none), the file it
+ * was read from (borrowed from the reader's caller, NULL when made in
+ * memory) and the line of its first record (0 when made).
+ */
+struct dm_head {
+	char *name;
+	const char *file;
+	long line;
+};
+
+/*
  * A curve C(t) = sum N_i,p(t) w_i P_i / sum N_i,p(t) w_i.  Control points
  * are kept Cartesian, as the format writes them, so that reading and
  * writing gives back the same doubles: P[4*i .. 4*i+3] = x, y, z, w, with
  * w = 1 for a non-rational curve.
  */
 struct dm_curve {
-	char *name;		/* NULL when the curve has none */
+	char *name;		/* NULL when the curve has none; owned */
+	const char *file;	/* file the curve was read from; borrowed */
+	long line;		/* line of the "curve" record, 0 if made */
 	int p;			/* degree */
 	int n;			/* number of control points */
 	double *U;		/* n + p + 1 knots */
 	double *P;		/* 4 * n numbers */
 	int rational;		/* cp records had a weight */
-	long line;		/* line of the "curve" record, 0 if made */
-	const char *file;	/* file the curve was read from */
 };
 
 /* Allocate a curve of n points, degree p (knots and points uninitialised). */
@@ -54,13 +67,5 @@ void curve_derivs_in_span(const struct dm_curve *c, int s, double t, int d, doub
 
 /* The weight function w(t) = sum N_i(t) w_i (1 for a non-rational curve). */
 double curve_weight(const struct dm_curve *c, double t);
-
-/*
- * Point inversion: the parameter of the curve point closest to x, by a
- * global coarse search over every knot span and then safeguarded Newton
- * iteration (NURBS Book sec. 6.1) bracketed in the best sample's
- * neighbourhood.  *dist gets the distance (may be NULL).
- */
-double curve_invert(const struct dm_curve *c, const double x[3], double *dist);
 
 #endif

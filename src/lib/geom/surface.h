@@ -4,6 +4,7 @@
 #ifndef DM_SURFACE_H
 #define DM_SURFACE_H
 
+#include "curve.h"
 #include "err.h"
 
 /*
@@ -11,14 +12,14 @@
  * format stores them: P[4 * (i * nv + j) + 0..3] = x, y, z, w of P(i,j).
  */
 struct dm_surface {
-	char *name;
+	char *name;		/* as struct dm_head (curve.h): owned */
+	const char *file;	/* borrowed */
+	long line;
 	int p, q;		/* degrees in u and v */
 	int nu, nv;
 	double *U, *V;		/* nu + p + 1 and nv + q + 1 knots */
 	double *P;		/* 4 * nu * nv */
 	int rational;
-	long line;
-	const char *file;
 };
 
 int surface_alloc(struct dm_surface *s, int nu, int nv, int p, int q, struct dm_err *e);

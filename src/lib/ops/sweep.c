@@ -44,71 +44,36 @@ net_finite(const struct dm_surface *s)
 }
 
 int
-sweep_doc(const struct dm_doc *doc, sweep_fn fn, const void *arg,
-    struct dm_surface **out, int *nout, struct dm_err *e)
+sweep_doc(const struct dm_doc *in, sweep_fn *fn, const void *arg,
+    struct dm_doc *out, struct dm_err *e)
 {
-	struct dm_surface *s;
-	int i, n = 0;
+	struct dm_object *o;
+	int i;
 
-	*out = NULL;
-	*nout = 0;
-	if ((s = calloc((size_t)doc->nobj + 1, sizeof *s)) == NULL)
-		return dm_errf(e, doc->file, 0, "out of memory");
-	for (i = 0; i < doc->nobj; i++) {
-		const struct dm_object *ob = &doc->obj[i];
+	memset(out, 0, sizeof *out);
+	out->file = in->file;
+	if ((out->obj = calloc((size_t)in->nobj + 1, sizeof *out->obj)) == NULL)
+		return dm_errf(e, in->file, 0, "out of memory");
+	for (i = 0; i < in->nobj; i++) {
+		const struct dm_object *ob = &in->obj[i];
 
 		if (ob->kind != DM_OBJ_CURVE) {
-			sweep_free(s, n);
-			return dm_errf(e, ob->surface.file, ob->surface.line,
+			dm_doc_free(out);
+			return dm_errf(e, ob->head.file, ob->head.line,
 			    "a surface cannot be swept: only curves can");
 		}
-		if (fn(&ob->curve, arg, &s[n], e) < 0) {
-			sweep_free(s, n);
+		o = &out->obj[out->nobj];
+		o->kind = DM_OBJ_SURFACE;
+		if (fn(&ob->curve, arg, &o->surface, e) < 0) {
+			dm_doc_free(out);
 			return -1;
 		}
-		n++;
-		if (!net_finite(&s[n - 1])) {
-			sweep_free(s, n);
-			return dm_errf(e, ob->curve.file, ob->curve.line,
+		out->nobj++;
+		if (!net_finite(&o->surface)) {
+			dm_doc_free(out);
+			return dm_errf(e, ob->head.file, ob->head.line,
 			    "the swept surface overflows a double (not finite)");
 		}
 	}
-	*out = s;
-	*nout = n;
 	return 0;
-}
-
-void
-sweep_free(struct dm_surface *s, int n)
-{
-	int i;
-
-	for (i = 0; i < n; i++)
-		surface_free(&s[i]);
-	free(s);
-}
-
-int
-sweep_run(const char *in, const char *out, sweep_fn fn, const void *arg,
-    struct dm_err *e)
-{
-	struct dm_doc doc;
-	struct dm_surface *s;
-	struct dm_out o;
-	int i, n, rc = -1;
-
-	if (dm_read_path(in, &doc, e) < 0)
-		return -1;
-	if (sweep_doc(&doc, fn, arg, &s, &n, e) < 0)
-		goto done;
-	if (out_open(&o, out, e) == 0) {
-		dm_write_header(&o);
-		for (i = 0; i < n; i++)
-			dm_write_surface(&o, &s[i]);
-		rc = out_close(&o, 1, e);
-	}
-	sweep_free(s, n);
-done:
-	dm_doc_free(&doc);
-	return rc;
 }

@@ -6,6 +6,7 @@
 #define DM_EXTRUDE_H
 
 #include "curve.h"
+#include "doc.h"
 #include "err.h"
 #include "surface.h"
 
@@ -21,5 +22,16 @@ int extrude_curve(const struct dm_curve *c, const double d[3],
 
 /* 0, or -1 with e filled when extrude_curve would refuse d. */
 int extrude_check(const double d[3], struct dm_err *e);
+
+/* The vector of an extrusion, as extrude_curve takes it. */
+struct extrude_opts {
+	double d[3];
+};
+
+/*
+ * The dm_transform (doc.h) of dmextrude: every curve of in extruded by
+ * extrude_curve with the struct extrude_opts opts; see sweep_doc.
+ */
+dm_transform extrude_doc;
 
 #endif

@@ -12,6 +12,7 @@
 #include "basis.h"
 #include "curve.h"
 #include "dmlimits.h"
+#include "invert.h"
 #include "mem.h"
 #include "solve.h"
 #include "stiffness.h"
@@ -362,25 +363,6 @@ max_abs_xyz(const double *P, int n, double m)
 	return m;
 }
 
-static const char *
-kind_name(const struct dm_record *r)
-{
-	switch (r->kind) {
-	case DM_REC_POINT:
-		return "point";
-	case DM_REC_TANGENT:
-		return "tangent";
-	case DM_REC_DERIV:
-		return "deriv";
-	case DM_REC_PIN:
-		return "pin";
-	case DM_REC_DRAG:
-		return "drag";
-	default:
-		return "force";
-	}
-}
-
 /* Resolve the records to constraints at parameters, and collect the forces. */
 static int
 resolve(const struct dm_curve *c, const struct dm_record *const *rec, int nrec,
@@ -431,7 +413,7 @@ resolve(const struct dm_curve *c, const struct dm_record *const *rec, int nrec,
 		if (r->con[K - 1].order != 0)
 			return dm_errf(e, r->con[K - 1].rec->file, r->con[K - 1].rec->line,
 			    "-W %ld: a %s constraint has no weight; only point, pin and drag do",
-			    K, kind_name(r->con[K - 1].rec));
+			    K, dm_rec_keyword(r->con[K - 1].rec->kind));
 		r->con[K - 1].w = o->wv[k];
 	}
 	return 0;
@@ -1088,15 +1070,6 @@ out:
 	if (rc < 0)
 		solve_report_free(r);
 	return rc;
-}
-
-int
-solve_records_placed(const struct dm_doc *doc, struct dm_err *e)
-{
-	if (doc->nloose == 0)
-		return 0;
-	return dm_errf(e, doc->loose[0].file, doc->loose[0].line,
-	    "record before any curve: in a stream a record applies to the curve before it (records for every curve go in a dmsolve -c file)");
 }
 
 void

@@ -42,3 +42,19 @@ extrude_curve(const struct dm_curve *c, const double d[3],
 	}
 	return 0;
 }
+
+static int
+extrude_one(const struct dm_curve *c, const void *arg, struct dm_surface *s,
+    struct dm_err *e)
+{
+	const struct extrude_opts *a = arg;
+
+	return extrude_curve(c, a->d, s, e);
+}
+
+int
+extrude_doc(const struct dm_doc *in, const void *opts, struct dm_doc *out,
+    struct dm_err *e)
+{
+	return sweep_doc(in, extrude_one, opts, out, e);
+}

@@ -21,31 +21,6 @@
 /* Knots written per "knots" line: short lines diff and read well. */
 #define KNOTS_PER_LINE 10
 
-/* A growable array of doubles, bounded so that no input can exhaust memory. */
-struct dvec {
-	double *v;
-	size_t n, cap;
-};
-
-static int
-dvec_push(struct dvec *d, double x, size_t limit)
-{
-	if (d->n == d->cap) {
-		size_t cap = d->cap ? 2 * d->cap : 64;
-		double *v;
-		if (cap > limit)
-			cap = limit;
-		if (d->n >= cap)
-			return -1;
-		if ((v = mem_grow(d->v, d->n, cap, sizeof *v)) == NULL)
-			return -1;
-		d->v = v;
-		d->cap = cap;
-	}
-	d->v[d->n++] = x;
-	return 0;
-}
-
 /* The parser's state: the stream, and the block being read. */
 enum block { TOP, CURVE, SURFACE, STIFFNESS };
 
@@ -61,7 +36,7 @@ struct parser {
 	int p, q;		/* degree(s); 0 until given */
 	long nu, nv;		/* size NU NV; -1 until given */
 	int ncoord;		/* 3 or 4 numbers per cp; 0 before the first */
-	struct dvec knots, vknots, cp;
+	struct mem_dvec knots, vknots, cp;
 	int have_knots, have_vknots;
 	/* the stiffness block */
 	struct dm_stiffness *stiff;
@@ -149,22 +124,6 @@ want_tokens(struct parser *ps, int min, int max, const char *form)
 }
 
 static int
-grow(void **arr, size_t *cap, size_t n, size_t size)
-{
-	void *v;
-	size_t c;
-
-	if (n < *cap)
-		return 0;
-	c = *cap ? 2 * *cap : 8;
-	if ((v = realloc(*arr, c * size)) == NULL)
-		return -1;
-	*arr = v;
-	*cap = c;
-	return 0;
-}
-
-static int
 nomem(struct parser *ps)
 {
 	return dm_errf(ps->e, FILE_LINE(ps), "out of memory");
@@ -229,7 +188,7 @@ read_degree(struct parser *ps)
 }
 
 static int
-read_knots(struct parser *ps, struct dvec *d, int *have)
+read_knots(struct parser *ps, struct mem_dvec *d, int *have)
 {
 	int i;
 	double x;
@@ -240,7 +199,7 @@ read_knots(struct parser *ps, struct dvec *d, int *have)
 	for (i = 1; i < ntok(ps); i++) {
 		if (number(ps, i, &x) < 0)
 			return -1;
-		if (dvec_push(d, x, (size_t)DM_MAXCP + DM_MAXDEG + 1) < 0)
+		if (mem_dvec_push(d, x, (size_t)DM_MAXCP + DM_MAXDEG + 1) < 0)
 			return dm_errf(ps->e, FILE_LINE(ps), d->n >= (size_t)DM_MAXCP ?
 			    "more knots than the limit allows" : "out of memory");
 	}
@@ -296,7 +255,7 @@ read_cp(struct parser *ps)
 		return dm_errf(ps->e, FILE_LINE(ps),
 		    "more than %ld control points", (long)DM_MAXCP);
 	for (k = 0; k < 4; k++)
-		if (dvec_push(&ps->cp, x[k], 4 * (size_t)DM_MAXCP) < 0)
+		if (mem_dvec_push(&ps->cp, x[k], 4 * (size_t)DM_MAXCP) < 0)
 			return nomem(ps);
 	return 0;
 }
@@ -307,7 +266,7 @@ new_object(struct parser *ps)
 	struct dm_doc *d = ps->doc;
 	struct dm_object *o;
 
-	if (grow((void **)&d->obj, &ps->objcap, (size_t)d->nobj, sizeof *d->obj) < 0)
+	if (mem_reserve((void **)&d->obj, &ps->objcap, (size_t)d->nobj, sizeof *d->obj) < 0)
 		return NULL;
 	o = &d->obj[d->nobj++];
 	memset(o, 0, sizeof *o);
@@ -331,7 +290,7 @@ take_cp(struct parser *ps, double *allocated)
 
 /* A knot vector given, or the clamped uniform one; checked either way. */
 static int
-finish_knots(struct parser *ps, struct dvec *d, int have, long n, int p,
+finish_knots(struct parser *ps, struct mem_dvec *d, int have, long n, int p,
     const char *which, double *U)
 {
 	if (have) {
@@ -559,21 +518,16 @@ stiffness_line(struct parser *ps)
 	return -2;
 }
 
-int
-dm_record_check(const struct dm_record *r, const struct dm_curve *c, struct dm_err *e)
+/* The record kind whose keyword is kw, or DM_REC_NKIND for none. */
+static enum dm_rec_kind
+record_kind(const char *kw)
 {
-	if (r->kind != DM_REC_DRAG && !(r->t >= curve_tmin(c) && r->t <= curve_tmax(c))) {
-		char a[NUM_MAXLEN + 1], b[NUM_MAXLEN + 1], t[NUM_MAXLEN + 1];
-		num_format(a, curve_tmin(c));
-		num_format(b, curve_tmax(c));
-		num_format(t, r->t);
-		return dm_errf(e, r->file, r->line,
-		    "parameter %s outside the curve's domain [%s, %s]", t, a, b);
-	}
-	if (r->has_w && !c->rational)
-		return dm_errf(e, r->file, r->line,
-		    "constraint weight given for a non-rational curve");
-	return 0;
+	int k;
+
+	for (k = 0; k < DM_REC_NKIND; k++)
+		if (strcmp(kw, dm_rec_keyword((enum dm_rec_kind)k)) == 0)
+			break;
+	return (enum dm_rec_kind)k;
 }
 
 /* A constraint or force record; 1 when the keyword is none of them. */
@@ -585,60 +539,53 @@ record_line(struct parser *ps)
 	struct dm_record r;
 	struct dm_object *o;
 	long order;
-	int n = ntok(ps);
+	int n = ntok(ps), nw = 0;
 
 	memset(&r, 0, sizeof r);
 	r.file = ps->in.name;
 	r.line = ps->in.lineno;
-	if (strcmp(kw, "point") == 0) {
-		if (want_tokens(ps, 5, 6, "point T X Y Z [W]") < 0 ||
+	r.kind = record_kind(kw);
+	switch (r.kind) {
+	case DM_REC_POINT:
+		nw = 1;
+		/* FALLTHROUGH */
+	case DM_REC_TANGENT:
+	case DM_REC_FORCE:
+		if (want_tokens(ps, 5, 5 + nw, dm_rec_form(r.kind)) < 0 ||
 		    numbers(ps, 1, &r.t, 1) < 0 || numbers(ps, 2, r.x, 3) < 0)
 			return -1;
-		r.kind = DM_REC_POINT;
-		if (n == 6) {
-			if (number(ps, 5, &r.w) < 0)
-				return -1;
-			r.has_w = 1;
-		}
-	} else if (strcmp(kw, "tangent") == 0) {
-		if (want_tokens(ps, 5, 5, "tangent T X Y Z") < 0 ||
-		    numbers(ps, 1, &r.t, 1) < 0 || numbers(ps, 2, r.x, 3) < 0)
-			return -1;
-		r.kind = DM_REC_TANGENT;
-		r.order = 1;
-	} else if (strcmp(kw, "deriv") == 0) {
-		if (want_tokens(ps, 6, 6, "deriv K T X Y Z") < 0 ||
+		r.order = r.kind == DM_REC_TANGENT;
+		break;
+	case DM_REC_DERIV:
+		if (want_tokens(ps, 6, 6, dm_rec_form(r.kind)) < 0 ||
 		    integer(ps, 1, 0, DM_MAXDEG, "derivative order", &order) < 0 ||
 		    numbers(ps, 2, &r.t, 1) < 0 || numbers(ps, 3, r.x, 3) < 0)
 			return -1;
-		r.kind = DM_REC_DERIV;
 		r.order = (int)order;
-	} else if (strcmp(kw, "pin") == 0) {
-		if (want_tokens(ps, 2, 2, "pin T") < 0 || numbers(ps, 1, &r.t, 1) < 0)
+		break;
+	case DM_REC_PIN:
+		if (want_tokens(ps, 2, 2, dm_rec_form(r.kind)) < 0 || numbers(ps, 1, &r.t, 1) < 0)
 			return -1;
-		r.kind = DM_REC_PIN;
-	} else if (strcmp(kw, "drag") == 0) {
-		if (want_tokens(ps, 7, 8, "drag X0 Y0 Z0 X Y Z [W]") < 0 ||
+		break;
+	case DM_REC_DRAG:
+		nw = 1;
+		if (want_tokens(ps, 7, 8, dm_rec_form(r.kind)) < 0 ||
 		    numbers(ps, 1, r.from, 3) < 0 || numbers(ps, 4, r.x, 3) < 0)
 			return -1;
-		r.kind = DM_REC_DRAG;
-		if (n == 8) {
-			if (number(ps, 7, &r.w) < 0)
-				return -1;
-			r.has_w = 1;
-		}
-	} else if (strcmp(kw, "force") == 0) {
-		if (want_tokens(ps, 5, 5, "force T X Y Z") < 0 ||
-		    numbers(ps, 1, &r.t, 1) < 0 || numbers(ps, 2, r.x, 3) < 0)
-			return -1;
-		r.kind = DM_REC_FORCE;
-	} else
+		break;
+	default:
 		return 1;
+	}
+	if (nw && n == (r.kind == DM_REC_DRAG ? 8 : 6)) {
+		if (number(ps, n - 1, &r.w) < 0)
+			return -1;
+		r.has_w = 1;
+	}
 	if (r.has_w && !(r.w > 0))
 		return dm_errf(ps->e, FILE_LINE(ps), "constraint weight %s is not positive",
 		    tok(ps, n - 1));
 	if (d->nobj == 0) {
-		if (grow((void **)&d->loose, &ps->loosecap, (size_t)d->nloose, sizeof r) < 0)
+		if (mem_reserve((void **)&d->loose, &ps->loosecap, (size_t)d->nloose, sizeof r) < 0)
 			return nomem(ps);
 		d->loose[d->nloose++] = r;
 		return 0;
@@ -648,7 +595,7 @@ record_line(struct parser *ps)
 		return dm_errf(ps->e, FILE_LINE(ps), "%s record follows a surface, not a curve", kw);
 	if (dm_record_check(&r, &o->curve, ps->e) < 0)
 		return -1;
-	if (grow((void **)&o->rec, &ps->reccap, (size_t)o->nrec, sizeof r) < 0)
+	if (mem_reserve((void **)&o->rec, &ps->reccap, (size_t)o->nrec, sizeof r) < 0)
 		return nomem(ps);
 	o->rec[o->nrec++] = r;
 	return 0;
@@ -681,20 +628,24 @@ top_line(struct parser *ps)
 
 static const char *const block_names[] = { "", "curve", "surface", "stiffness" };
 
+/*
+ * The keywords of dm(5) that are not records (those are model/doc.c's
+ * table): a keyword in neither is unknown, one out of its block misplaced.
+ */
+static const char *const block_keywords[] = {
+	"dm", "curve", "surface", "stiffness", "degree", "knots", "uknots",
+	"vknots", "size", "cp", "end", "alpha", "beta", "band", "row", NULL
+};
+
 static int
 known_keyword(const char *k)
 {
-	static const char *const kw[] = {
-		"dm", "curve", "surface", "stiffness", "degree", "knots", "uknots",
-		"vknots", "size", "cp", "end", "alpha", "beta", "band", "row",
-		"point", "tangent", "deriv", "pin", "drag", "force", NULL
-	};
 	int i;
 
-	for (i = 0; kw[i]; i++)
-		if (strcmp(kw[i], k) == 0)
+	for (i = 0; block_keywords[i]; i++)
+		if (strcmp(block_keywords[i], k) == 0)
 			return 1;
-	return 0;
+	return record_kind(k) != DM_REC_NKIND;
 }
 
 int
@@ -770,27 +721,6 @@ dm_read_path(const char *path, struct dm_doc *doc, struct dm_err *e)
 	r = dm_read(f, path, doc, e);
 	fclose(f);
 	return r;
-}
-
-void
-dm_doc_free(struct dm_doc *doc)
-{
-	int i;
-
-	for (i = 0; i < doc->nobj; i++) {
-		struct dm_object *o = &doc->obj[i];
-		if (o->kind == DM_OBJ_CURVE)
-			curve_free(&o->curve);
-		else
-			surface_free(&o->surface);
-		free(o->rec);
-		if (o->stiff)
-			free(o->stiff->K);
-		free(o->stiff);
-	}
-	free(doc->obj);
-	free(doc->loose);
-	memset(doc, 0, sizeof *doc);
 }
 
 /* Writers */
@@ -875,25 +805,18 @@ dm_write_surface(struct dm_out *o, const struct dm_surface *s)
 void
 dm_write_record(struct dm_out *o, const struct dm_record *r)
 {
+	out_str(o, dm_rec_keyword(r->kind));
+	out_char(o, ' ');
 	switch (r->kind) {
-	case DM_REC_POINT:
-		out_str(o, "point ");
-		break;
-	case DM_REC_TANGENT:
-		out_str(o, "tangent ");
-		break;
 	case DM_REC_DERIV:
-		out_str(o, "deriv ");
 		out_long(o, r->order);
 		out_char(o, ' ');
 		break;
 	case DM_REC_PIN:
-		out_str(o, "pin ");
 		out_num(o, r->t);
 		out_char(o, '\n');
 		return;
 	case DM_REC_DRAG:
-		out_str(o, "drag ");
 		out_nums(o, r->from, 3);
 		out_char(o, ' ');
 		out_nums(o, r->x, 3);
@@ -903,8 +826,7 @@ dm_write_record(struct dm_out *o, const struct dm_record *r)
 		}
 		out_char(o, '\n');
 		return;
-	case DM_REC_FORCE:
-		out_str(o, "force ");
+	default:
 		break;
 	}
 	out_num(o, r->t);
@@ -942,67 +864,22 @@ dm_write_stiffness(struct dm_out *o, const struct dm_stiffness *k)
 	out_str(o, "end\n");
 }
 
-int
-dm_read_params(const char *path, int dim, double **vals, long **linenos,
-    long *count, struct dm_err *e)
+void
+dm_write_doc(struct dm_out *o, const struct dm_doc *doc)
 {
-	long *ln = NULL;
-	size_t lncap = 0;
-	struct lines *in;
-	struct dvec d = { NULL, 0, 0 };
-	FILE *f;
-	const char *name = path;
-	int r, i;
-	double x;
+	int i, k;
 
-	*vals = NULL;
-	*count = 0;
-	if (strcmp(path, "-") == 0) {
-		f = stdin;
-		name = "<stdin>";
-	} else if ((f = fopen(path, "r")) == NULL)
-		return dm_errf(e, path, 0, "cannot open: %s", strerror(errno));
-	if ((in = malloc(sizeof *in)) == NULL || lines_open(in, f, name, e) < 0) {
-		free(in);
-		if (f != stdin)
-			fclose(f);
-		return dm_errf(e, name, 0, "out of memory");
+	dm_write_header(o);
+	for (i = 0; i < doc->nobj; i++) {
+		const struct dm_object *ob = &doc->obj[i];
+
+		if (ob->kind == DM_OBJ_CURVE)
+			dm_write_curve(o, &ob->curve);
+		else
+			dm_write_surface(o, &ob->surface);
+		if (ob->stiff != NULL)
+			dm_write_stiffness(o, ob->stiff);
+		for (k = 0; k < ob->nrec; k++)
+			dm_write_record(o, &ob->rec[k]);
 	}
-	while ((r = lines_next(in, e)) > 0) {
-		if (in->ntok != dim) {
-			r = dm_errf(e, name, in->lineno, "expected %d number%s on the line, found %d",
-			    dim, dim > 1 ? "s" : "", in->ntok);
-			break;
-		}
-		if (grow((void **)&ln, &lncap, d.n / (size_t)dim, sizeof *ln) < 0) {
-			r = dm_errf(e, name, in->lineno, "out of memory");
-			break;
-		}
-		ln[d.n / (size_t)dim] = in->lineno;
-		for (i = 0; i < dim && r > 0; i++) {
-			int nr = num_parse(in->tok[i], in->toklen[i], &x);
-			char q[64];
-			if (nr != NUM_OK)
-				r = dm_errf(e, name, in->lineno, nr == NUM_RANGE ?
-				    "number out of range: %s" : "not a number: %s",
-				    lines_quote(in->tok[i], q, sizeof q));
-			else if (dvec_push(&d, x, (size_t)dim * DM_MAXCP) < 0)
-				r = dm_errf(e, name, in->lineno, "too many parameters");
-		}
-		if (r < 0)
-			break;
-	}
-	lines_close(in);
-	free(in);
-	if (f != stdin)
-		fclose(f);
-	if (r < 0) {
-		free(d.v);
-		free(ln);
-		return -1;
-	}
-	*vals = d.v;
-	*linenos = ln;
-	*count = (long)(d.n / (size_t)dim);
-	return 0;
 }

@@ -84,3 +84,40 @@ mem_grow(void *p, size_t used, size_t n, size_t size)
 	free(p);
 	return q;
 }
+
+int
+mem_reserve(void **arr, size_t *cap, size_t n, size_t size)
+{
+	void *v;
+	size_t c;
+
+	if (n < *cap)
+		return 0;
+	c = *cap ? 2 * *cap : 8;
+	if (size != 0 && c > SIZE_MAX / size)
+		return -1;
+	if ((v = realloc(*arr, c * size)) == NULL)
+		return -1;
+	*arr = v;
+	*cap = c;
+	return 0;
+}
+
+int
+mem_dvec_push(struct mem_dvec *d, double x, size_t limit)
+{
+	if (d->n == d->cap) {
+		size_t cap = d->cap ? 2 * d->cap : 64;
+		double *v;
+		if (cap > limit)
+			cap = limit;
+		if (d->n >= cap)
+			return -1;
+		if ((v = mem_grow(d->v, d->n, cap, sizeof *v)) == NULL)
+			return -1;
+		d->v = v;
+		d->cap = cap;
+	}
+	d->v[d->n++] = x;
+	return 0;
+}
