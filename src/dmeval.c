@@ -73,8 +73,8 @@ domain_error(struct dm_err *e, const char *file, long line, const char *what,
     double x, double lo, double hi, const struct dm_object *o)
 {
 	char a[NUM_MAXLEN + 1], b[NUM_MAXLEN + 1], t[NUM_MAXLEN + 1];
-	const char *of = o->kind == DM_OBJ_CURVE ? o->curve.file : o->surface.file;
-	long ol = o->kind == DM_OBJ_CURVE ? o->curve.line : o->surface.line;
+	const char *of = o->head.file;
+	long ol = o->head.line;
 
 	num_format(a, lo);
 	num_format(b, hi);
@@ -82,7 +82,7 @@ domain_error(struct dm_err *e, const char *file, long line, const char *what,
 	if (file == NULL)
 		return dm_errf(e, of, ol, "%s %s outside the domain [%s, %s]", what, t, a, b);
 	return dm_errf(e, file, line, "%s %s outside the domain [%s, %s] of the %s at %s:%ld",
-	    what, t, a, b, o->kind == DM_OBJ_CURVE ? "curve" : "surface", of, ol);
+	    what, t, a, b, dm_obj_kind_name(o->kind), of, ol);
 }
 
 /* Every given parameter inside its object's domain; before any output. */
@@ -239,9 +239,8 @@ eval_object(struct dm_out *o, const struct dm_object *ob, const struct params *p
 static int
 points_bounded(const struct dm_object *ob)
 {
-	const double *P = ob->kind == DM_OBJ_CURVE ? ob->curve.P : ob->surface.P;
-	size_t i, n = ob->kind == DM_OBJ_CURVE ? (size_t)ob->curve.n :
-	    (size_t)ob->surface.nu * (size_t)ob->surface.nv;
+	size_t i, n;
+	const double *P = dm_obj_points(ob, &n);
 	double maxp = 0, maxw = 0;
 	int k;
 
@@ -274,9 +273,7 @@ check_finite(const struct dm_doc *doc, const struct params *pa, struct dm_err *e
 		failed = dry.failed;
 		out_close(&dry, 0, NULL);
 		if (failed)
-			return dm_errf(e, ob->kind == DM_OBJ_CURVE ? ob->curve.file : ob->surface.file,
-			    ob->kind == DM_OBJ_CURVE ? ob->curve.line : ob->surface.line,
-			    "a computed value overflows a double (not finite)");
+			return dm_errc(e, DM_ENUMERIC, ob->head.file, ob->head.line, "a computed value overflows a double (not finite)");
 	}
 	return 0;
 }

@@ -192,7 +192,7 @@ main(int argc, char *argv[])
 		if (cdoc[i].nobj > 0) {
 			const struct dm_object *o = &cdoc[i].obj[0];
 
-			dm_errf(&e, cdoc[i].file, o->kind == DM_OBJ_CURVE ? o->curve.line : o->surface.line,
+			dm_errf(&e, cdoc[i].file, o->head.line,
 			    "a -c file holds constraint and force records only, not curves or surfaces");
 			cli_fail(&e);
 		}

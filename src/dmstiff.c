@@ -88,7 +88,7 @@ main(int argc, char *argv[])
 		if (doc.obj[i].kind != DM_OBJ_CURVE)
 			continue;
 		if (dense && c->n > MAXDENSE) {
-			dm_errf(&e, c->file, c->line,
+			dm_errc(&e, DM_ELIMIT, c->file, c->line,
 			    "-d writes n^2 numbers: %d control points is more than %d", c->n, MAXDENSE);
 			cli_fail(&e);
 		}
@@ -99,7 +99,7 @@ main(int argc, char *argv[])
 		ks[i].p = c->p;
 		ks[i].K = mem_zalloc(len, sizeof *ks[i].K);
 		if (ks[i].K == NULL) {
-			dm_errf(&e, c->file, c->line, "out of memory");
+			dm_errc(&e, DM_ENOMEM, c->file, c->line, "out of memory");
 			cli_fail(&e);
 		}
 		stiffness_add(c->n, c->p, c->U, alpha, beta, 0, ks[i].K);
@@ -131,7 +131,7 @@ main(int argc, char *argv[])
 
 			if (x == NULL) {
 				out_close(&out, 0, NULL);
-				dm_errf(&e, c->file, c->line, "out of memory");
+				dm_errc(&e, DM_ENOMEM, c->file, c->line, "out of memory");
 				cli_fail(&e);
 			}
 			for (j = 0; j < c->n; j++)

@@ -15,14 +15,14 @@ curve_alloc(struct dm_curve *c, int n, int p, struct dm_err *e)
 {
 	memset(c, 0, sizeof *c);
 	if (n < 1 || p < 1 || p > DM_MAXDEG || n > DM_MAXCP)
-		return dm_errf(e, NULL, 0, "curve size out of range");
+		return dm_errc(e, DM_ELIMIT, NULL, 0, "curve size out of range");
 	c->n = n;
 	c->p = p;
 	c->U = mem_alloc((size_t)(n + p + 1), sizeof(double));
 	c->P = mem_alloc(4 * (size_t)n, sizeof(double));
 	if (c->U == NULL || c->P == NULL) {
 		curve_free(c);
-		return dm_errf(e, NULL, 0, "out of memory for a curve of %d control points", n);
+		return dm_errc(e, DM_ENOMEM, NULL, 0, "out of memory for a curve of %d control points", n);
 	}
 	return 0;
 }
@@ -43,7 +43,7 @@ curve_copy(struct dm_curve *dst, const struct dm_curve *src, struct dm_err *e)
 		return -1;
 	if (src->name && (dst->name = strdup(src->name)) == NULL) {
 		curve_free(dst);
-		return dm_errf(e, NULL, 0, "out of memory");
+		return dm_errc(e, DM_ENOMEM, NULL, 0, "out of memory");
 	}
 	memcpy(dst->U, src->U, sizeof(double) * (size_t)(src->n + src->p + 1));
 	memcpy(dst->P, src->P, sizeof(double) * 4 * (size_t)src->n);

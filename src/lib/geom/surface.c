@@ -16,7 +16,7 @@ surface_alloc(struct dm_surface *s, int nu, int nv, int p, int q, struct dm_err 
 	memset(s, 0, sizeof *s);
 	if (nu < 1 || nv < 1 || p < 1 || q < 1 || p > DM_MAXDEG || q > DM_MAXDEG ||
 	    (long long)nu * nv > DM_MAXCP)
-		return dm_errf(e, NULL, 0, "surface size out of range");
+		return dm_errc(e, DM_ELIMIT, NULL, 0, "surface size out of range");
 	s->nu = nu;
 	s->nv = nv;
 	s->p = p;
@@ -26,7 +26,7 @@ surface_alloc(struct dm_surface *s, int nu, int nv, int p, int q, struct dm_err 
 	s->P = mem_alloc(4 * (size_t)nu * (size_t)nv, sizeof(double));
 	if (s->U == NULL || s->V == NULL || s->P == NULL) {
 		surface_free(s);
-		return dm_errf(e, NULL, 0, "out of memory for a surface of %d x %d control points", nu, nv);
+		return dm_errc(e, DM_ENOMEM, NULL, 0, "out of memory for a surface of %d x %d control points", nu, nv);
 	}
 	return 0;
 }

@@ -32,9 +32,9 @@ static int
 pt_push(struct ptbuf *b, const double x[3], struct dm_err *e)
 {
 	if (!isfinite(x[0]) || !isfinite(x[1]) || !isfinite(x[2]))
-		return dm_errf(e, NULL, 0, "a sampled point overflows a double (not finite)");
+		return dm_errc(e, DM_ENUMERIC, NULL, 0, "a sampled point overflows a double (not finite)");
 	if (*b->budget <= 0)
-		return dm_errf(e, NULL, 0,
+		return dm_errc(e, DM_ELIMIT, NULL, 0,
 		    "drawing needs more than %ld sampled points: ask for fewer (a smaller -n, a larger -e)",
 		    DXF_MAXPOINTS);
 	if (b->n == b->cap) {
@@ -42,7 +42,7 @@ pt_push(struct ptbuf *b, const double x[3], struct dm_err *e)
 		double *p = mem_grow(b->p, 3 * (size_t)b->n, 3 * (size_t)cap, sizeof(double));
 
 		if (p == NULL)
-			return dm_errf(e, NULL, 0, "out of memory for %ld sampled points", cap);
+			return dm_errc(e, DM_ENOMEM, NULL, 0, "out of memory for %ld sampled points", cap);
 		b->p = p;
 		b->cap = cap;
 	}
@@ -72,7 +72,7 @@ span_params(const double *U, int n, int p, long per, long budget, double **t,
 		    spans, per, DXF_MAXPOINTS);
 	*nt = per * spans + 1;
 	if ((*t = malloc(sizeof(double) * (size_t)*nt)) == NULL)
-		return dm_errf(e, NULL, 0, "out of memory for %ld parameters", *nt);
+		return dm_errc(e, DM_ENOMEM, NULL, 0, "out of memory for %ld parameters", *nt);
 	for (s = p; s < n; s++)
 		if (U[s] < U[s + 1])
 			for (j = 0; j < per; j++)
@@ -196,13 +196,13 @@ sample_surface(const struct dm_surface *s, const struct dxf_opts *opt,
 	    span_params(s->V, s->nv, s->q, opt->nv, *b->budget, &tv, &nv, e) < 0)
 		goto done;
 	if (nu > *b->budget / nv) {
-		dm_errf(e, NULL, 0,
+		dm_errc(e, DM_ELIMIT, NULL, 0,
 		    "a grid of %ld x %ld points exceeds %ld sampled points: ask for fewer (-n)",
 		    nu, nv, DXF_MAXPOINTS);
 		goto done;
 	}
 	if (!opt->faces && (nu * nv > DXF_MAXMESH || (nu - 1) * (nv - 1) > DXF_MAXMESH)) {
-		dm_errf(e, NULL, 0,
+		dm_errc(e, DM_ELIMIT, NULL, 0,
 		    "a polyface mesh of %ld x %ld vertices exceeds DXF's %d: ask for fewer (-n) or 3DFACEs (-f)",
 		    nu, nv, DXF_MAXMESH);
 		goto done;
@@ -372,7 +372,7 @@ dxf_prepare(const struct dm_doc *doc, const struct dxf_opts *opt,
 	d->layer = calloc((size_t)doc->nobj + 1, sizeof *d->layer);
 	if (d->item == NULL || d->layer == NULL) {
 		dxf_free(d);
-		return dm_errf(e, doc->file, 0, "out of memory");
+		return dm_errc(e, DM_ENOMEM, doc->file, 0, "out of memory");
 	}
 	for (j = 0; j < doc->nobj; j++) {
 		const struct dm_object *ob = &doc->obj[j];

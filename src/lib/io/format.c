@@ -126,7 +126,7 @@ want_tokens(struct parser *ps, int min, int max, const char *form)
 static int
 nomem(struct parser *ps)
 {
-	return dm_errf(ps->e, FILE_LINE(ps), "out of memory");
+	return dm_errc(ps->e, DM_ENOMEM, FILE_LINE(ps), "out of memory");
 }
 
 static void
@@ -157,7 +157,7 @@ begin_object(struct parser *ps, enum block kind)
 	ps->block_line = ps->in.lineno;
 	if (ntok(ps) == 2) {
 		if (ps->in.toklen[1] > DM_MAXNAME)
-			return dm_errf(ps->e, FILE_LINE(ps), "name longer than %d bytes",
+			return dm_errc(ps->e, DM_ELIMIT, FILE_LINE(ps), "name longer than %d bytes",
 			    DM_MAXNAME);
 		if ((ps->name = strdup(tok(ps, 1))) == NULL)
 			return nomem(ps);
@@ -200,8 +200,9 @@ read_knots(struct parser *ps, struct mem_dvec *d, int *have)
 		if (number(ps, i, &x) < 0)
 			return -1;
 		if (mem_dvec_push(d, x, (size_t)DM_MAXCP + DM_MAXDEG + 1) < 0)
-			return dm_errf(ps->e, FILE_LINE(ps), d->n >= (size_t)DM_MAXCP ?
-			    "more knots than the limit allows" : "out of memory");
+			return d->n >= (size_t)DM_MAXCP ?
+			    dm_errc(ps->e, DM_ELIMIT, FILE_LINE(ps), "more knots than the limit allows") :
+			    nomem(ps);
 	}
 	return 0;
 }
@@ -218,7 +219,7 @@ read_size(struct parser *ps)
 	    integer(ps, 2, 1, DM_MAXCP, "size", &nv) < 0)
 		return -1;
 	if (nu * nv > DM_MAXCP)
-		return dm_errf(ps->e, FILE_LINE(ps),
+		return dm_errc(ps->e, DM_ELIMIT, FILE_LINE(ps),
 		    "size %ld x %ld is above the limit of %ld control points", nu, nv,
 		    (long)DM_MAXCP);
 	ps->nu = nu;
@@ -252,7 +253,7 @@ read_cp(struct parser *ps)
 		return dm_errf(ps->e, FILE_LINE(ps),
 		    "more cp records than size %ld x %ld", ps->nu, ps->nv);
 	if (have >= (size_t)DM_MAXCP)
-		return dm_errf(ps->e, FILE_LINE(ps),
+		return dm_errc(ps->e, DM_ELIMIT, FILE_LINE(ps),
 		    "more than %ld control points", (long)DM_MAXCP);
 	for (k = 0; k < 4; k++)
 		if (mem_dvec_push(&ps->cp, x[k], 4 * (size_t)DM_MAXCP) < 0)
@@ -657,7 +658,7 @@ dm_read(FILE *f, const char *name, struct dm_doc *doc, struct dm_err *e)
 	memset(doc, 0, sizeof *doc);
 	doc->file = name;
 	if ((ps = calloc(1, sizeof *ps)) == NULL)
-		return dm_errf(e, name, 0, "out of memory");
+		return dm_errc(e, DM_ENOMEM, name, 0, "out of memory");
 	ps->doc = doc;
 	ps->e = e;
 	block_reset(ps);
@@ -717,7 +718,7 @@ dm_read_path(const char *path, struct dm_doc *doc, struct dm_err *e)
 	if (path == NULL || strcmp(path, "-") == 0)
 		return dm_read(stdin, "<stdin>", doc, e);
 	if ((f = fopen(path, "r")) == NULL)
-		return dm_errf(e, path, 0, "cannot open: %s", strerror(errno));
+		return dm_errc(e, DM_ESYSTEM, path, 0, "cannot open: %s", strerror(errno));
 	r = dm_read(f, path, doc, e);
 	fclose(f);
 	return r;

@@ -15,7 +15,7 @@ lines_open(struct lines *l, FILE *f, const char *name, struct dm_err *e)
 	/* room for one block beyond a maximal partial line */
 	l->cap = LINES_BLOCK + DM_MAXLINE + 1;
 	if ((l->buf = malloc(l->cap)) == NULL)
-		return dm_errf(e, name, 0, "out of memory");
+		return dm_errc(e, DM_ENOMEM, name, 0, "out of memory");
 	return 0;
 }
 
@@ -42,7 +42,7 @@ fill(struct lines *l, struct dm_err *e)
 	n = fread(l->buf + l->end, 1, l->cap - l->end - 1, l->f);
 	if (n == 0) {
 		if (ferror(l->f))
-			return dm_errf(e, l->name, l->lineno + 1, "read error: %s",
+			return dm_errc(e, DM_ESYSTEM, l->name, l->lineno + 1, "read error: %s",
 			    strerror(errno));
 		l->eof = 1;
 		return 0;
@@ -96,7 +96,7 @@ lines_next(struct lines *l, struct dm_err *e)
 		line = l->buf + l->start;
 		if (nl == NULL) {
 			if (l->end - l->start >= DM_MAXLINE)
-				return dm_errf(e, l->name, l->lineno + 1,
+				return dm_errc(e, DM_ELIMIT, l->name, l->lineno + 1,
 				    "line longer than %d bytes", DM_MAXLINE);
 			if (l->end == l->start)
 				return 0;
@@ -105,7 +105,7 @@ lines_next(struct lines *l, struct dm_err *e)
 		}
 		len = (size_t)(nl - line);
 		if (len + 1 > DM_MAXLINE)
-			return dm_errf(e, l->name, l->lineno + 1,
+			return dm_errc(e, DM_ELIMIT, l->name, l->lineno + 1,
 			    "line longer than %d bytes", DM_MAXLINE);
 		l->start += len + (nl < l->buf + l->end);
 		l->lineno++;

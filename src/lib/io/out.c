@@ -50,7 +50,7 @@ out_open(struct dm_out *o, const char *path, struct dm_err *e)
 	memset(o, 0, sizeof *o);
 	o->cap = OUT_BUFSIZE;
 	if ((o->buf = malloc(o->cap)) == NULL)
-		return dm_errf(e, path ? path : "<stdout>", 0, "out of memory");
+		return dm_errc(e, DM_ENOMEM, path ? path : "<stdout>", 0, "out of memory");
 	if (path == NULL || strcmp(path, "-") == 0) {
 		o->fd = STDOUT_FILENO;
 		return 0;
@@ -61,7 +61,7 @@ out_open(struct dm_out *o, const char *path, struct dm_err *e)
 	sprintf(o->tmp, "%s.tmpXXXXXX", path);
 	if ((o->fd = mkstemp(o->tmp)) < 0) {
 		int saved = errno;
-		dm_errf(e, path, 0, "cannot create temporary file: %s",
+		dm_errc(e, DM_ESYSTEM, path, 0, "cannot create temporary file: %s",
 		    strerror(saved));
 		free(o->tmp);
 		o->tmp = NULL;
@@ -79,7 +79,7 @@ out_open(struct dm_out *o, const char *path, struct dm_err *e)
 nomem:
 	free(o->path);
 	free(o->buf);
-	return dm_errf(e, path, 0, "out of memory");
+	return dm_errc(e, DM_ENOMEM, path, 0, "out of memory");
 }
 
 int
@@ -89,7 +89,7 @@ out_open_dry(struct dm_out *o, struct dm_err *e)
 	o->fd = -1;
 	o->cap = 4096;
 	if ((o->buf = malloc(o->cap)) == NULL)
-		return dm_errf(e, NULL, 0, "out of memory");
+		return dm_errc(e, DM_ENOMEM, NULL, 0, "out of memory");
 	return 0;
 }
 
@@ -119,10 +119,10 @@ out_close(struct dm_out *o, int commit, struct dm_err *e)
 		name = errname;
 	}
 	if (commit && o->failed && o->err_no == EDOM)
-		rc = dm_errf(e, name, 0,
+		rc = dm_errc(e, DM_ENUMERIC, name, 0,
 		    "a computed number is not finite (an overflow?): output stopped there");
 	else if (commit && o->failed)
-		rc = dm_errf(e, name, 0, "write error: %s", strerror(o->err_no));
+		rc = dm_errc(e, DM_ESYSTEM, name, 0, "write error: %s", strerror(o->err_no));
 	free(o->buf);
 	free(o->tmp);
 	free(o->path);

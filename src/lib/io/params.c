@@ -30,12 +30,12 @@ dm_read_params(const char *path, int dim, double **vals, long **linenos,
 		f = stdin;
 		name = "<stdin>";
 	} else if ((f = fopen(path, "r")) == NULL)
-		return dm_errf(e, path, 0, "cannot open: %s", strerror(errno));
+		return dm_errc(e, DM_ESYSTEM, path, 0, "cannot open: %s", strerror(errno));
 	if ((in = malloc(sizeof *in)) == NULL || lines_open(in, f, name, e) < 0) {
 		free(in);
 		if (f != stdin)
 			fclose(f);
-		return dm_errf(e, name, 0, "out of memory");
+		return dm_errc(e, DM_ENOMEM, name, 0, "out of memory");
 	}
 	while ((r = lines_next(in, e)) > 0) {
 		if (in->ntok != dim) {
@@ -44,7 +44,7 @@ dm_read_params(const char *path, int dim, double **vals, long **linenos,
 			break;
 		}
 		if (mem_reserve((void **)&ln, &lncap, d.n / (size_t)dim, sizeof *ln) < 0) {
-			r = dm_errf(e, name, in->lineno, "out of memory");
+			r = dm_errc(e, DM_ENOMEM, name, in->lineno, "out of memory");
 			break;
 		}
 		ln[d.n / (size_t)dim] = in->lineno;
@@ -56,7 +56,7 @@ dm_read_params(const char *path, int dim, double **vals, long **linenos,
 				    "number out of range: %s" : "not a number: %s",
 				    lines_quote(in->tok[i], q, sizeof q));
 			else if (mem_dvec_push(&d, x, (size_t)dim * DM_MAXCP) < 0)
-				r = dm_errf(e, name, in->lineno, "too many parameters");
+				r = dm_errc(e, DM_ELIMIT, name, in->lineno, "too many parameters");
 		}
 		if (r < 0)
 			break;

@@ -1334,8 +1334,8 @@ static const char *
 object_label(const struct dm_doc *doc, int i, char *buf, size_t size)
 {
 	const struct dm_object *ob = &doc->obj[i];
-	const char *name = ob->kind == DM_OBJ_CURVE ? ob->curve.name : ob->surface.name;
-	const char *kind = ob->kind == DM_OBJ_CURVE ? "curve" : "surface";
+	const char *name = ob->head.name;
+	const char *kind = dm_obj_kind_name(ob->kind);
 	const char *suffix = "";
 	int j;
 

@@ -31,6 +31,23 @@ dm_rec_form(enum dm_rec_kind kind)
 	return rec_kinds[kind].form;
 }
 
+const char *
+dm_obj_kind_name(enum dm_obj_kind kind)
+{
+	return kind == DM_OBJ_CURVE ? "curve" : "surface";
+}
+
+const double *
+dm_obj_points(const struct dm_object *ob, size_t *n)
+{
+	if (ob->kind == DM_OBJ_CURVE) {
+		*n = (size_t)ob->curve.n;
+		return ob->curve.P;
+	}
+	*n = (size_t)ob->surface.nu * (size_t)ob->surface.nv;
+	return ob->surface.P;
+}
+
 void
 dm_doc_free(struct dm_doc *doc)
 {

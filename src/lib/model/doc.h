@@ -76,6 +76,15 @@ struct dm_object {
 	struct dm_stiffness *stiff;	/* NULL when none followed */
 };
 
+/* "curve" or "surface", for messages. */
+const char *dm_obj_kind_name(enum dm_obj_kind kind);
+
+/*
+ * The object's control points, 4 numbers (x, y, z, w) each, and in *n
+ * their number: a curve's n, a surface's nu * nv.  O(1).
+ */
+const double *dm_obj_points(const struct dm_object *ob, size_t *n);
+
 struct dm_doc {
 	const char *file;		/* borrowed: the name it was read as */
 	struct dm_object *obj;

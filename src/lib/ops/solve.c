@@ -374,7 +374,7 @@ resolve(const struct dm_curve *c, const struct dm_record *const *rec, int nrec,
 	r->con = calloc((size_t)nrec + 1, sizeof *r->con);
 	r->force = calloc((size_t)nrec + 1, sizeof *r->force);
 	if (r->con == NULL || r->force == NULL)
-		return dm_errf(e, c->file, c->line, "out of memory");
+		return dm_errc(e, DM_ENOMEM, c->file, c->line, "out of memory");
 	for (i = 0; i < nrec; i++) {
 		const struct dm_record *x = rec[i];
 		struct solve_con *q = &r->con[r->ncon];
@@ -547,7 +547,7 @@ newton_jacobian(struct sys *s, const struct dm_curve *c, const struct solve_repo
 		free(t);
 		free(dx);
 		free(P);
-		return dm_errf(e, c->file, c->line, "out of memory");
+		return dm_errc(e, DM_ENOMEM, c->file, c->line, "out of memory");
 	}
 	for (a = 0, k = 0; k < r->ncon; k++)
 		for (j = 0; j < r->con[k].order; j++)
@@ -582,7 +582,7 @@ newton_jacobian(struct sys *s, const struct dm_curve *c, const struct solve_repo
 	if (lu_factor(J, nu, *pivp) < 0) {
 		const struct dm_record *x = r->con[uk[0]].rec;
 
-		return dm_errf(e, x->file, x->line,
+		return dm_errc(e, DM_ENUMERIC, x->file, x->line,
 		    "rational derivative constraints cannot be met with these weights (the newton matrix is singular): add a point constraint at t = %g",
 		    r->con[uk[0]].t);
 	}
@@ -593,7 +593,7 @@ newton_jacobian(struct sys *s, const struct dm_curve *c, const struct solve_repo
 static int
 singular_error(const struct dm_curve *c, int row, struct dm_err *e)
 {
-	return dm_errf(e, c->file, c->line,
+	return dm_errc(e, DM_ENUMERIC, c->file, c->line,
 	    "singular system: the constraints do not determine the curve near control point %d (add constraints there)",
 	    row);
 }
@@ -601,7 +601,7 @@ singular_error(const struct dm_curve *c, int row, struct dm_err *e)
 static int
 cond_error(const struct dm_curve *c, double cond, struct dm_err *e)
 {
-	return dm_errf(e, c->file, c->line,
+	return dm_errc(e, DM_ENUMERIC, c->file, c->line,
 	    "system cannot be solved accurately: condition estimate ~1e%d; use a smaller penalty (-k), exact mode (-x), or more constraints",
 	    (int)floor(log10(cond) + 0.5));
 }
@@ -681,7 +681,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	est = calloc(3 * ((size_t)m + 1) * (DM_MAXDEG + 1), sizeof *est);
 	wd = calloc(((size_t)m + 1) * (DM_MAXDEG + 1), sizeof *wd);
 	if (!Ph || (keep0 && !Ph0) || (o->rest && !D) || (nf && !f) || !tgt || !tt || !est || !wd) {
-		dm_errf(e, c->file, c->line, "out of memory");
+		dm_errc(e, DM_ENOMEM, c->file, c->line, "out of memory");
 		goto out;
 	}
 	if (keep0) {
@@ -720,7 +720,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 	} else if (!(o->rest && o->gamma > 0) && determined(c, r, alpha, e) < 0)
 		goto out;
 	if (o->exact && m > DM_MAXEXACT) {
-		dm_errf(e, c->file, c->line, "%d constraints: exact mode takes at most %d (use the penalty method)",
+		dm_errc(e, DM_ELIMIT, c->file, c->line, "%d constraints: exact mode takes at most %d (use the penalty method)",
 		    m, DM_MAXEXACT);
 		goto out;
 	}
@@ -744,7 +744,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 		s.schur = malloc(((size_t)m * m + 1) * sizeof *s.schur);
 	if (!s.row || !s.H || !s.U || !s.lam || !s.dlam ||
 	    (o->exact && (!s.schur || !s.t1 || !s.t2))) {
-		dm_errf(e, c->file, c->line, "out of memory");
+		dm_errc(e, DM_ENOMEM, c->file, c->line, "out of memory");
 		goto out;
 	}
 	if (st != NULL)
@@ -815,7 +815,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 			if (k == m)
 				singular_error(c, i, e);
 			else
-				dm_errf(e, c->file, c->line,
+				dm_errc(e, DM_ENUMERIC, c->file, c->line,
 				    "system cannot be solved accurately: the penalty %g swamps the stiffness near control point %d; use a smaller penalty (-k) or exact mode (-x)",
 				    r->penalty_max, i);
 			goto out;
@@ -879,7 +879,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 						    used ? ", " : "", r->con[k].w);
 				for (k = 0; k < m && r->con[k].order == 0; k++)
 					;
-				dm_errf(e, c->file, c->line,
+				dm_errc(e, DM_ENUMERIC, c->file, c->line,
 				    "weight of control point %d comes out %.3g <= 0: the constraint weights (%s)%s are too far apart",
 				    i, Ph[3 * (size_t)n + i], list,
 				    k < m ? " with w' kept at the derivative constraints" : "");
@@ -916,7 +916,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 					nu++;
 		}
 	if (nu > MAXUNKNOWN) {
-		dm_errf(e, c->file, c->line,
+		dm_errc(e, DM_ELIMIT, c->file, c->line,
 		    "%d lower derivatives of rational derivative constraints are unknown (at most %d): add point constraints at their parameters",
 		    nu, MAXUNKNOWN);
 		goto out;
@@ -930,7 +930,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 			goto out;
 		if ((P = mem_alloc(4 * (size_t)n, sizeof *P)) == NULL ||
 		    (res = malloc(3 * (size_t)nu * sizeof *res)) == NULL) {
-			dm_errf(e, c->file, c->line, "out of memory");
+			dm_errc(e, DM_ENOMEM, c->file, c->line, "out of memory");
 			goto out;
 		}
 	}
@@ -993,7 +993,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 		if (iter + 1 >= MAXITER) {
 			const struct dm_record *x = r->con[uk[0]].rec;
 
-			dm_errf(e, x->file, x->line,
+			dm_errc(e, DM_ENUMERIC, x->file, x->line,
 			    "rational derivative constraint did not converge in %d newton steps (residual %.3g): add a point constraint at t = %g",
 			    MAXITER, change, r->con[uk[0]].t);
 			goto out;
@@ -1020,10 +1020,10 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 					big = r->con[k].rec;
 				}
 		if (big != NULL)
-			dm_errf(e, big->file, big->line,
+			dm_errc(e, DM_ENUMERIC, big->file, big->line,
 			    "the solution overflows a double: this constraint's target is too far out");
 		else
-			dm_errf(e, c->file, c->line, "the solution overflows a double");
+			dm_errc(e, DM_ENUMERIC, c->file, c->line, "the solution overflows a double");
 		goto out;
 	}
 

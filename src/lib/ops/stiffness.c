@@ -251,7 +251,7 @@ stiffness_finite(const double *K, size_t len, const char *file, long line,
 
 	for (i = 0; i < len; i++)
 		if (!isfinite(K[i]))
-			return dm_errf(e, file, line,
+			return dm_errc(e, DM_ENUMERIC, file, line,
 			    "the stiffness matrix overflows a double (stiffness too large or knot spans too short)");
 	return 0;
 }

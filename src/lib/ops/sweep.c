@@ -13,17 +13,17 @@ sweep_alloc(const struct dm_curve *c, int nv, int q, int rational,
     struct dm_surface *s, struct dm_err *e)
 {
 	if ((long long)c->n * nv > DM_MAXCP)
-		return dm_errf(e, c->file, c->line,
+		return dm_errc(e, DM_ELIMIT, c->file, c->line,
 		    "swept surface of %d x %d control points exceeds the limit of %ld",
 		    c->n, nv, (long)DM_MAXCP);
 	if (surface_alloc(s, c->n, nv, c->p, q, NULL) < 0)
-		return dm_errf(e, c->file, c->line,
+		return dm_errc(e, DM_ENOMEM, c->file, c->line,
 		    "out of memory for a surface of %d x %d control points",
 		    c->n, nv);
 	memcpy(s->U, c->U, sizeof(double) * (size_t)(c->n + c->p + 1));
 	if (c->name != NULL && (s->name = strdup(c->name)) == NULL) {
 		surface_free(s);
-		return dm_errf(e, c->file, c->line, "out of memory");
+		return dm_errc(e, DM_ENOMEM, c->file, c->line, "out of memory");
 	}
 	s->rational = rational;
 	s->file = c->file;
@@ -53,7 +53,7 @@ sweep_doc(const struct dm_doc *in, sweep_fn *fn, const void *arg,
 	memset(out, 0, sizeof *out);
 	out->file = in->file;
 	if ((out->obj = calloc((size_t)in->nobj + 1, sizeof *out->obj)) == NULL)
-		return dm_errf(e, in->file, 0, "out of memory");
+		return dm_errc(e, DM_ENOMEM, in->file, 0, "out of memory");
 	for (i = 0; i < in->nobj; i++) {
 		const struct dm_object *ob = &in->obj[i];
 
@@ -71,7 +71,7 @@ sweep_doc(const struct dm_doc *in, sweep_fn *fn, const void *arg,
 		out->nobj++;
 		if (!net_finite(&o->surface)) {
 			dm_doc_free(out);
-			return dm_errf(e, ob->head.file, ob->head.line,
+			return dm_errc(e, DM_ENUMERIC, ob->head.file, ob->head.line,
 			    "the swept surface overflows a double (not finite)");
 		}
 	}
