@@ -96,12 +96,18 @@ uninstall:
 	rm -f $(patsubst man/%, $(DESTDIR)$(MANDIR)/man1/%, $(wildcard man/*.1))
 	rm -f $(patsubst man/%, $(DESTDIR)$(MANDIR)/man5/%, $(wildcard man/*.5))
 
-# A tarball of what git tracks, which builds and passes make check when
-# unpacked (tests/dist.bats checks that).
+# A tarball of what git tracks at HEAD (commit first: the work tree's
+# changes are not in it); make distcheck unpacks it and runs make check
+# there, as CI does.
 dist:
 	@mkdir -p $(B)
 	git archive --format=tar.gz --prefix=dm-$(VERSION)/ -o $(B)/dm-$(VERSION).tar.gz HEAD
 	@echo $(B)/dm-$(VERSION).tar.gz
+
+distcheck: dist
+	rm -rf $(B)/distcheck && mkdir -p $(B)/distcheck
+	tar -xzf $(B)/dm-$(VERSION).tar.gz -C $(B)/distcheck
+	$(MAKE) -C $(B)/distcheck/dm-$(VERSION) check
 
 lint:
 	mandoc -Tlint -W warning man/*
@@ -135,10 +141,10 @@ figures: all
 clean:
 	rm -rf build build-* bin out
 
-.PHONY: numtab all check check-full layers print-toolcpp install uninstall dist lint bench demo interop figures clean
+.PHONY: numtab all check check-full layers print-toolcpp install uninstall dist distcheck lint bench demo interop figures clean
 .SECONDARY: $(LIBOBJ) $(CLIOBJ) $(patsubst src/%.c, $(B)/%.o, $(TOOLSRC))
 
-# Hardening (issue 7).  make asan: the tools and unit tests built with
+# Hardening.  make asan: the tools and unit tests built with
 # AddressSanitizer and UBSan into build-asan/; make asan-check: the whole
 # of make check against that build, halting on the first UBSan report
 # and with leak detection on.  DM_SANITIZED tells tests/hostile.bats not

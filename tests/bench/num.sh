@@ -1,5 +1,5 @@
 #!/bin/sh
-# Number I/O (issue 8): "dmeval -n 1000000" on a cubic curve of 1,000
+# Number I/O: "dmeval -n 1000000" on a cubic curve of 1,000
 # control points, whole process, output to /dev/null, beside printf_eval,
 # which does the same job with printf("%.17g"), and beside dmeval linked
 # with num_libc.c (printf and strtod behind num.h); dmsolve on 10^6

@@ -1,7 +1,7 @@
 /*
  * err.h - error values returned by the library.
  *
- * Library code never prints or exits (see the design card): a function that
+ * Library code never prints or exits (the tools alone do): a function that
  * can fail fills a struct dm_err and returns -1; the tool reports it as
  * "PROG: FILE:LINE: message" and exits 1.  The class says what kind of
  * failure it was, for callers (and tests) that act on the kind rather than
