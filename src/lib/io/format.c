@@ -386,39 +386,39 @@ end_surface(struct parser *ps)
 }
 
 static int
-curve_line(struct parser *ps)
+begin_curve(struct parser *ps)
 {
-	const char *k = tok(ps, 0);
-
-	if (strcmp(k, "degree") == 0)
-		return read_degree(ps);
-	if (strcmp(k, "knots") == 0)
-		return read_knots(ps, &ps->knots, &ps->have_knots);
-	if (strcmp(k, "cp") == 0)
-		return read_cp(ps);
-	if (strcmp(k, "end") == 0)
-		return want_tokens(ps, 1, 1, "end") < 0 ? -1 : end_curve(ps);
-	return -2;
+	return begin_object(ps, CURVE);
 }
 
 static int
-surface_line(struct parser *ps)
+begin_surface(struct parser *ps)
 {
-	const char *k = tok(ps, 0);
+	return begin_object(ps, SURFACE);
+}
 
-	if (strcmp(k, "degree") == 0)
-		return read_degree(ps);
-	if (strcmp(k, "uknots") == 0)
-		return read_knots(ps, &ps->knots, &ps->have_knots);
-	if (strcmp(k, "vknots") == 0)
-		return read_knots(ps, &ps->vknots, &ps->have_vknots);
-	if (strcmp(k, "size") == 0)
-		return read_size(ps);
-	if (strcmp(k, "cp") == 0)
-		return read_cp(ps);
-	if (strcmp(k, "end") == 0)
-		return want_tokens(ps, 1, 1, "end") < 0 ? -1 : end_surface(ps);
-	return -2;
+static int
+knots_line(struct parser *ps)
+{
+	return read_knots(ps, &ps->knots, &ps->have_knots);
+}
+
+static int
+vknots_line(struct parser *ps)
+{
+	return read_knots(ps, &ps->vknots, &ps->have_vknots);
+}
+
+static int
+curve_end(struct parser *ps)
+{
+	return want_tokens(ps, 1, 1, "end") < 0 ? -1 : end_curve(ps);
+}
+
+static int
+surface_end(struct parser *ps)
+{
+	return want_tokens(ps, 1, 1, "end") < 0 ? -1 : end_surface(ps);
 }
 
 static int
@@ -445,78 +445,90 @@ begin_stiffness(struct parser *ps)
 	return 0;
 }
 
+/* alpha A or beta B, once each. */
 static int
-stiffness_line(struct parser *ps)
+stiffness_scalar(struct parser *ps)
+{
+	struct dm_stiffness *k = ps->stiff;
+	const char *kw = tok(ps, 0);
+	int *have = kw[0] == 'a' ? &ps->have_alpha : &ps->have_beta;
+	double *x = kw[0] == 'a' ? &k->alpha : &k->beta;
+
+	if (*have)
+		return dm_errf(ps->e, FILE_LINE(ps), "second %s record", kw);
+	if (want_tokens(ps, 2, 2, kw[0] == 'a' ? "alpha A" : "beta B") < 0 ||
+	    number(ps, 1, x) < 0)
+		return -1;
+	if (!(*x >= 0))
+		return dm_errf(ps->e, FILE_LINE(ps), "%s must not be negative", kw);
+	*have = 1;
+	return 0;
+}
+
+static int
+stiffness_band(struct parser *ps)
 {
 	struct dm_stiffness *k = ps->stiff;
 	const struct dm_curve *c = &ps->doc->obj[ps->doc->nobj - 1].curve;
-	const char *kw = tok(ps, 0);
-	long n, p, i;
+	long n, p;
+
+	if (ps->have_band)
+		return dm_errf(ps->e, FILE_LINE(ps), "second band record");
+	if (want_tokens(ps, 3, 3, "band N P") < 0 ||
+	    integer(ps, 1, 1, DM_MAXCP, "band size", &n) < 0 ||
+	    integer(ps, 2, 0, DM_MAXDEG, "half bandwidth", &p) < 0)
+		return -1;
+	/* checked here, before the allocation it sizes */
+	if (n != c->n || p != c->p)
+		return dm_errf(ps->e, FILE_LINE(ps),
+		    "band %ld %ld does not match the curve's %d control points of degree %d",
+		    n, p, c->n, c->p);
+	k->n = (int)n;
+	k->p = (int)p;
+	if ((k->K = mem_zalloc((size_t)n * (size_t)(p + 1), sizeof *k->K)) == NULL)
+		return nomem(ps);
+	ps->have_band = 1;
+	return 0;
+}
+
+static int
+stiffness_row(struct parser *ps)
+{
+	struct dm_stiffness *k = ps->stiff;
+	long i;
 	int m;
 
-	if (strcmp(kw, "alpha") == 0 || strcmp(kw, "beta") == 0) {
-		int *have = kw[0] == 'a' ? &ps->have_alpha : &ps->have_beta;
-		double *x = kw[0] == 'a' ? &k->alpha : &k->beta;
-		if (*have)
-			return dm_errf(ps->e, FILE_LINE(ps), "second %s record", kw);
-		if (want_tokens(ps, 2, 2, kw[0] == 'a' ? "alpha A" : "beta B") < 0 ||
-		    number(ps, 1, x) < 0)
-			return -1;
-		if (!(*x >= 0))
-			return dm_errf(ps->e, FILE_LINE(ps), "%s must not be negative", kw);
-		*have = 1;
-		return 0;
-	}
-	if (strcmp(kw, "band") == 0) {
-		if (ps->have_band)
-			return dm_errf(ps->e, FILE_LINE(ps), "second band record");
-		if (want_tokens(ps, 3, 3, "band N P") < 0 ||
-		    integer(ps, 1, 1, DM_MAXCP, "band size", &n) < 0 ||
-		    integer(ps, 2, 0, DM_MAXDEG, "half bandwidth", &p) < 0)
-			return -1;
-		/* checked here, before the allocation it sizes */
-		if (n != c->n || p != c->p)
-			return dm_errf(ps->e, FILE_LINE(ps),
-			    "band %ld %ld does not match the curve's %d control points of degree %d",
-			    n, p, c->n, c->p);
-		k->n = (int)n;
-		k->p = (int)p;
-		if ((k->K = mem_zalloc((size_t)n * (size_t)(p + 1), sizeof *k->K)) == NULL)
-			return nomem(ps);
-		ps->have_band = 1;
-		return 0;
-	}
-	if (strcmp(kw, "row") == 0) {
-		if (!ps->have_band)
-			return dm_errf(ps->e, FILE_LINE(ps), "row record before the band record");
-		if (want_tokens(ps, 2, LINES_MAXTOK, "row I K(I,I) ... K(I,I+P)") < 0 ||
-		    integer(ps, 1, 0, k->n - 1, "row index", &i) < 0)
-			return -1;
-		if (i != ps->nrows)
-			return dm_errf(ps->e, FILE_LINE(ps), "row %ld out of order, expected row %d",
-			    i, ps->nrows);
-		m = (int)(k->n - 1 - i < k->p ? k->n - 1 - i : k->p) + 1;
-		if (ntok(ps) != m + 2)
-			return dm_errf(ps->e, FILE_LINE(ps), "row %ld needs %d numbers, has %d",
-			    i, m, ntok(ps) - 2);
-		if (numbers(ps, 2, k->K + (size_t)i * (size_t)(k->p + 1), m) < 0)
-			return -1;
-		ps->nrows++;
-		return 0;
-	}
-	if (strcmp(kw, "end") == 0) {
-		if (want_tokens(ps, 1, 1, "end") < 0)
-			return -1;
-		if (!ps->have_alpha || !ps->have_beta || !ps->have_band)
-			return dm_errf(ps->e, ps->in.name, ps->block_line,
-			    "stiffness block needs alpha, beta and band records");
-		if (ps->nrows != k->n)
-			return dm_errf(ps->e, ps->in.name, ps->block_line,
-			    "stiffness block has %d rows, needs %d", ps->nrows, k->n);
-		ps->block = TOP;
-		return 0;
-	}
-	return -2;
+	if (!ps->have_band)
+		return dm_errf(ps->e, FILE_LINE(ps), "row record before the band record");
+	if (want_tokens(ps, 2, LINES_MAXTOK, "row I K(I,I) ... K(I,I+P)") < 0 ||
+	    integer(ps, 1, 0, k->n - 1, "row index", &i) < 0)
+		return -1;
+	if (i != ps->nrows)
+		return dm_errf(ps->e, FILE_LINE(ps), "row %ld out of order, expected row %d",
+		    i, ps->nrows);
+	m = (int)(k->n - 1 - i < k->p ? k->n - 1 - i : k->p) + 1;
+	if (ntok(ps) != m + 2)
+		return dm_errf(ps->e, FILE_LINE(ps), "row %ld needs %d numbers, has %d",
+		    i, m, ntok(ps) - 2);
+	if (numbers(ps, 2, k->K + (size_t)i * (size_t)(k->p + 1), m) < 0)
+		return -1;
+	ps->nrows++;
+	return 0;
+}
+
+static int
+stiffness_end(struct parser *ps)
+{
+	if (want_tokens(ps, 1, 1, "end") < 0)
+		return -1;
+	if (!ps->have_alpha || !ps->have_beta || !ps->have_band)
+		return dm_errf(ps->e, ps->in.name, ps->block_line,
+		    "stiffness block needs alpha, beta and band records");
+	if (ps->nrows != ps->stiff->n)
+		return dm_errf(ps->e, ps->in.name, ps->block_line,
+		    "stiffness block has %d rows, needs %d", ps->nrows, ps->stiff->n);
+	ps->block = TOP;
+	return 0;
 }
 
 /* The record kind whose keyword is kw, or DM_REC_NKIND for none. */
@@ -603,50 +615,77 @@ record_line(struct parser *ps)
 }
 
 static int
-top_line(struct parser *ps)
+version_line(struct parser *ps)
 {
-	const char *kw = tok(ps, 0);
-	int r;
-
-	if (strcmp(kw, "curve") == 0)
-		return begin_object(ps, CURVE);
-	if (strcmp(kw, "surface") == 0)
-		return begin_object(ps, SURFACE);
-	if (strcmp(kw, "stiffness") == 0)
-		return begin_stiffness(ps);
-	if (strcmp(kw, "dm") == 0) {
-		if (want_tokens(ps, 2, 2, "dm 1") < 0)
-			return -1;
-		if (strcmp(tok(ps, 1), "1") != 0)
-			return bad(ps, "unsupported format version %s (this reads version 1)",
-			    tok(ps, 1));
-		return 0;
-	}
-	if ((r = record_line(ps)) <= 0)
-		return r;
-	return -2;
+	if (want_tokens(ps, 2, 2, "dm 1") < 0)
+		return -1;
+	if (strcmp(tok(ps, 1), "1") != 0)
+		return bad(ps, "unsupported format version %s (this reads version 1)",
+		    tok(ps, 1));
+	return 0;
 }
 
 static const char *const block_names[] = { "", "curve", "surface", "stiffness" };
 
 /*
- * The keywords of dm(5) that are not records (those are model/doc.c's
- * table): a keyword in neither is unknown, one out of its block misplaced.
+ * Every keyword of dm(5) but the records' (model/doc.c has their table,
+ * and they stand at the top level), with the block it belongs in and what
+ * reads its line.  A keyword in neither table is unknown; one in a block
+ * not its own is misplaced.
  */
-static const char *const block_keywords[] = {
-	"dm", "curve", "surface", "stiffness", "degree", "knots", "uknots",
-	"vknots", "size", "cp", "end", "alpha", "beta", "band", "row", NULL
+static const struct keyword {
+	const char *name;
+	enum block block;
+	int (*line)(struct parser *);
+} keywords[] = {
+	{ "dm", TOP, version_line },
+	{ "curve", TOP, begin_curve },
+	{ "surface", TOP, begin_surface },
+	{ "stiffness", TOP, begin_stiffness },
+	{ "degree", CURVE, read_degree },
+	{ "knots", CURVE, knots_line },
+	{ "cp", CURVE, read_cp },
+	{ "end", CURVE, curve_end },
+	{ "degree", SURFACE, read_degree },
+	{ "uknots", SURFACE, knots_line },
+	{ "vknots", SURFACE, vknots_line },
+	{ "size", SURFACE, read_size },
+	{ "cp", SURFACE, read_cp },
+	{ "end", SURFACE, surface_end },
+	{ "alpha", STIFFNESS, stiffness_scalar },
+	{ "beta", STIFFNESS, stiffness_scalar },
+	{ "band", STIFFNESS, stiffness_band },
+	{ "row", STIFFNESS, stiffness_row },
+	{ "end", STIFFNESS, stiffness_end },
 };
+
+#define NKEYWORDS (sizeof keywords / sizeof keywords[0])
 
 static int
 known_keyword(const char *k)
 {
-	int i;
+	size_t i;
 
-	for (i = 0; block_keywords[i]; i++)
-		if (strcmp(block_keywords[i], k) == 0)
+	for (i = 0; i < NKEYWORDS; i++)
+		if (strcmp(keywords[i].name, k) == 0)
 			return 1;
 	return record_kind(k) != DM_REC_NKIND;
+}
+
+/* One line in the block being read: -2 when its keyword has no place here. */
+static int
+parse_line(struct parser *ps)
+{
+	const char *kw = tok(ps, 0);
+	size_t i;
+	int r;
+
+	for (i = 0; i < NKEYWORDS; i++)
+		if (keywords[i].block == ps->block && strcmp(keywords[i].name, kw) == 0)
+			return keywords[i].line(ps);
+	if (ps->block == TOP && (r = record_line(ps)) <= 0)
+		return r;
+	return -2;
 }
 
 int
@@ -667,21 +706,7 @@ dm_read(FILE *f, const char *name, struct dm_doc *doc, struct dm_err *e)
 		return -1;
 	}
 	while ((r = lines_next(&ps->in, e)) > 0) {
-		switch (ps->block) {
-		case TOP:
-			r = top_line(ps);
-			break;
-		case CURVE:
-			r = curve_line(ps);
-			break;
-		case SURFACE:
-			r = surface_line(ps);
-			break;
-		case STIFFNESS:
-			r = stiffness_line(ps);
-			break;
-		}
-		if (r == -2) {
+		if ((r = parse_line(ps)) == -2) {
 			char q[64];
 			const char *k = lines_quote(tok(ps, 0), q, sizeof q);
 			if (!known_keyword(tok(ps, 0)))
