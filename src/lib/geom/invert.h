@@ -1,10 +1,12 @@
 /*
- * invert.h - point inversion: the curve point closest to a given point.
+ * invert.h - point inversion: the curve or surface point closest to a
+ * given point.
  */
 #ifndef DM_INVERT_H
 #define DM_INVERT_H
 
 #include "curve.h"
+#include "surface.h"
 
 /*
  * Point inversion: the parameter of the curve point closest to x, by a
@@ -13,5 +15,18 @@
  * neighbourhood.  *dist gets the distance (may be NULL).
  */
 double curve_invert(const struct dm_curve *c, const double x[3], double *dist);
+
+/*
+ * The same for a surface: (*u, *v) of the surface point closest to x, by
+ * a grid of samples on every patch (pair of non-empty knot spans), then
+ * Newton's method on the two-variable problem (sec. 6.1, eq. 6.6),
+ * projected onto the patch and damped so the distance falls at every
+ * step; both parameters stay in the domain, and of two points equally
+ * near the one of smaller (u, v) is taken.  *dist gets the distance (may
+ * be NULL).  0, or -1 when no distance is finite (coordinates near the
+ * largest double).  O(patches * (p + 1)(q + 1) evaluations).
+ */
+int surface_invert(const struct dm_surface *s, const double x[3], double *u,
+    double *v, double *dist);
 
 #endif
