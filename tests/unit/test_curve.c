@@ -22,6 +22,7 @@
 #include "curve.h"
 #include "invert.h"
 #include "dmlimits.h"
+#include "objects.h"
 #include "refbasis.h"
 #include "tap.h"
 
@@ -29,21 +30,6 @@
 #define PI 3.14159265358979323846
 
 static double R[(DM_MAXDEG + 1) * REF_MAXKNOTS];
-
-/* A curve from knots and control points (x y z w each). */
-static void
-make_curve(struct dm_curve *c, int n, int p, const double *U, const double *P, int rational)
-{
-	struct dm_err e;
-
-	if (curve_alloc(c, n, p, &e) != 0) {
-		ok(0, "curve_alloc(%d, %d): %s", n, p, e.msg);
-		exit(1);
-	}
-	memcpy(c->U, U, sizeof(double) * (size_t)(n + p + 1));
-	memcpy(c->P, P, sizeof(double) * 4 * (size_t)n);
-	c->rational = rational;
-}
 
 /*
  * The reference C^(k)(t), k = 0..kmax: non-rational sum_i N^(k)_i P_i; for

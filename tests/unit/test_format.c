@@ -23,6 +23,7 @@
 
 #include "basis.h"
 #include "dmlimits.h"
+#include "files.h"
 #include "format.h"
 #include "num.h"
 #include "out.h"
@@ -72,30 +73,6 @@ static int
 same_bits(const double *a, const double *b, size_t n)
 {
 	return memcmp(a, b, n * sizeof *a) == 0;
-}
-
-static char *
-slurp(const char *path, size_t *len)
-{
-	FILE *f = fopen(path, "rb");
-	char *s;
-	long n;
-
-	if (f == NULL)
-		return NULL;
-	fseek(f, 0, SEEK_END);
-	n = ftell(f);
-	rewind(f);
-	s = malloc((size_t)n + 1);
-	if (s && fread(s, 1, (size_t)n, f) != (size_t)n) {
-		free(s);
-		s = NULL;
-	}
-	if (s)
-		s[n] = '\0';
-	fclose(f);
-	*len = (size_t)n;
-	return s;
 }
 
 /* Write a whole document the way a tool does: header, loose records, objects. */
@@ -466,20 +443,6 @@ test_numbers(void)
 	    "numbers: 1e-6 as \"1e-06\", 0.1 as \"0.1\" (got \"%s\", \"%s\")", buf, alt);
 }
 
-/* Read a document from a string. */
-static int
-read_str(const char *text, struct dm_doc *d, struct dm_err *e)
-{
-	FILE *f = fmemopen((void *)text, strlen(text), "r");
-	int r;
-
-	if (f == NULL)
-		return -2;
-	r = dm_read(f, "t.dm", d, e);
-	fclose(f);
-	return r;
-}
-
 /*
  * The writer's exact text for the circle, checked by hand against dm(5):
  * twelve knots, ten on the first line; sqrt(2)/2 = 0.70710678118654757...
@@ -541,7 +504,7 @@ test_writer_text(void)
 	size_t n;
 	int r;
 
-	r = read_str(want, &d, &e);
+	r = doc_of_text(want, &d, &e);
 	if (!ok(r == 0, "the hand-written circle, records, stiffness and patch read"))
 		diag("%s:%ld: %s", e.file, e.line, e.msg);
 	if (r != 0)
@@ -572,7 +535,7 @@ test_accepts(void)
 	struct dm_err e;
 	int r, good;
 
-	r = read_str("# a comment\n\n  \t\ndm 1\r\ncurve\tc1 # trailing comment\r\n"
+	r = doc_of_text("# a comment\n\n  \t\ndm 1\r\ncurve\tc1 # trailing comment\r\n"
 	    "degree\t2\n  cp 0 0 0\ncp 1 1 0\ncp 2 0 0\ncp 3 0 0\nend\ndm 1\n"
 	    "curve c2\ndegree 1\nknots 0 0\nknots 1\nknots 2 2\ncp 0 0 0 1\ncp 1 0 0 2\ncp 2 0 0 1\nend", &d, &e);
 	good = r == 0 && d.nobj == 2;
@@ -589,25 +552,25 @@ test_accepts(void)
 	ok(good, "accepted: comments, blank lines, tabs, CR LF, dm 1 twice, missing knots (clamped uniform), split knots, no final LF");
 	if (r == 0)
 		dm_doc_free(&d);
-	r = read_str("point 0.5 1 2 3\npin 0.25\ncurve\ndegree 1\ncp 0 0 0\ncp 1 0 0\nend\nforce 1 0 0 1\n", &d, &e);
+	r = doc_of_text("point 0.5 1 2 3\npin 0.25\ncurve\ndegree 1\ncp 0 0 0\ncp 1 0 0\nend\nforce 1 0 0 1\n", &d, &e);
 	ok(r == 0 && d.nloose == 2 && d.nobj == 1 && d.obj[0].nrec == 1 && d.loose[1].kind == DM_REC_PIN,
 	    "accepted: loose records before any object, records after a curve");
 	if (r == 0)
 		dm_doc_free(&d);
-	r = read_str("surface s\ndegree 1 2\nuknots 0 0 1 1\nvknots 0 0 0 1 1 1\ncp 0 0 0\ncp 0 1 0\ncp 0 2 0\n"
+	r = doc_of_text("surface s\ndegree 1 2\nuknots 0 0 1 1\nvknots 0 0 0 1 1 1\ncp 0 0 0\ncp 0 1 0\ncp 0 2 0\n"
 	    "cp 1 0 0\ncp 1 1 0\ncp 1 2 1\nend\n", &d, &e);
 	ok(r == 0 && d.nobj == 1 && d.obj[0].surface.nu == 2 && d.obj[0].surface.nv == 3,
 	    "accepted: a surface whose size comes from its knot vectors");
 	if (r == 0)
 		dm_doc_free(&d);
 	/* numbers as strtod reads them: signs, no digits before or after the point, E */
-	r = read_str("curve\ndegree 1\ncp +1 .5 5.\ncp -.5e-3 1E2 0.000\nend\n", &d, &e);
+	r = doc_of_text("curve\ndegree 1\ncp +1 .5 5.\ncp -.5e-3 1E2 0.000\nend\n", &d, &e);
 	ok(r == 0 && d.obj[0].curve.P[0] == 1 && d.obj[0].curve.P[1] == 0.5 && d.obj[0].curve.P[2] == 5 &&
 	    d.obj[0].curve.P[4] == -0.0005 && d.obj[0].curve.P[5] == 100 && d.obj[0].curve.P[6] == 0,
 	    "accepted: numbers +1, .5, 5., -.5e-3, 1E2, 0.000");
 	if (r == 0)
 		dm_doc_free(&d);
-	r = read_str("", &d, &e);
+	r = doc_of_text("", &d, &e);
 	ok(r == 0 && d.nobj == 0, "accepted: an empty stream is an empty document");
 	{
 		/* a line of exactly DM_MAXLINE bytes, LF included */
@@ -617,7 +580,7 @@ test_accepts(void)
 		s[0] = '#';
 		s[DM_MAXLINE - 1] = '\n';
 		s[DM_MAXLINE] = '\0';
-		r = read_str(s, &d, &e);
+		r = doc_of_text(s, &d, &e);
 		ok(r == 0, "accepted: a line of %d bytes, LF included", DM_MAXLINE);
 		free(s);
 	}
@@ -726,7 +689,7 @@ test_errors(void)
 		int r;
 
 		memset(&e, 0, sizeof e);
-		r = read_str(bad[i].text, &d, &e);
+		r = doc_of_text(bad[i].text, &d, &e);
 		if (!ok(r == -1 && e.line == bad[i].line && e.file != NULL && strcmp(e.file, "t.dm") == 0 &&
 		    strstr(e.msg, bad[i].word) != NULL && d.nobj == 0 && d.obj == NULL,
 		    "error: %s -> t.dm:%ld: ...%s... (got %d, %s:%ld: %s)", bad[i].what, bad[i].line, bad[i].word,
@@ -754,14 +717,14 @@ test_errors_built(void)
 	s[n + DM_MAXLINE] = '\n';
 	s[n + DM_MAXLINE + 1] = '\0';
 	memset(&e, 0, sizeof e);
-	r = read_str(s, &d, &e);
+	r = doc_of_text(s, &d, &e);
 	ok(r == -1 && e.line == 3 && strstr(e.msg, "long") != NULL,
 	    "error: a line of %d bytes -> line 3, \"long\" (got %d, %ld: %s)", DM_MAXLINE + 1, r, e.line, e.msg);
 	/* the same without a final LF, and far longer */
 	memset(s + n, '1', 2 * DM_MAXLINE);
 	s[n + 2 * DM_MAXLINE] = '\0';
 	memset(&e, 0, sizeof e);
-	r = read_str(s, &d, &e);
+	r = doc_of_text(s, &d, &e);
 	ok(r == -1 && e.line == 3 && strstr(e.msg, "long") != NULL,
 	    "error: an over-long last line without LF -> line 3 (got %d, %ld: %s)", r, e.line, e.msg);
 	/* a NUL byte on line 2 */
@@ -778,12 +741,12 @@ test_errors_built(void)
 	memset(s + n, 'n', DM_MAXNAME + 1);
 	strcpy(s + n + DM_MAXNAME + 1, "\ndegree 1\ncp 0 0 0\ncp 1 0 0\nend\n");
 	memset(&e, 0, sizeof e);
-	r = read_str(s, &d, &e);
+	r = doc_of_text(s, &d, &e);
 	ok(r == -1 && e.line == 2 && strstr(e.msg, "name") != NULL,
 	    "error: a name of %d bytes -> line 2 (got %d, %ld: %s)", DM_MAXNAME + 1, r, e.line, e.msg);
 	s[n + DM_MAXNAME] = '\n';
 	memmove(s + n + DM_MAXNAME + 1, s + n + DM_MAXNAME + 2, strlen(s + n + DM_MAXNAME + 2) + 1);
-	r = read_str(s, &d, &e);
+	r = doc_of_text(s, &d, &e);
 	ok(r == 0 && d.nobj == 1 && strlen(d.obj[0].curve.name) == DM_MAXNAME,
 	    "accepted: a name of %d bytes", DM_MAXNAME);
 	if (r == 0)
@@ -805,7 +768,7 @@ test_record_check(void)
 	struct dm_record r;
 	const struct dm_curve *c;
 
-	if (read_str("curve\ndegree 2\nknots -1 -1 -1 3 3 3\ncp 0 0 0 1\ncp 1 1 0 2\ncp 2 0 0 1\nend\n", &d, &e) != 0) {
+	if (doc_of_text("curve\ndegree 2\nknots -1 -1 -1 3 3 3\ncp 0 0 0 1\ncp 1 1 0 2\ncp 2 0 0 1\nend\n", &d, &e) != 0) {
 		ok(0, "record check: the curve reads (%s)", e.msg);
 		return;
 	}

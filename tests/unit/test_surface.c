@@ -12,6 +12,7 @@
 
 #include "basis.h"
 #include "dmlimits.h"
+#include "objects.h"
 #include "refbasis.h"
 #include "surface.h"
 #include "tap.h"
@@ -21,22 +22,6 @@
 #define IDX(k, l) (((k) + (l)) * ((k) + (l) + 1) / 2 + (l))
 #define MAXD 6
 #define NDER ((MAXD + 1) * (MAXD + 2) / 2)
-
-static void
-make_surface(struct dm_surface *s, int nu, int nv, int p, int q, const double *U,
-    const double *V, const double *P, int rational)
-{
-	struct dm_err e;
-
-	if (surface_alloc(s, nu, nv, p, q, &e) != 0) {
-		ok(0, "surface_alloc(%d, %d, %d, %d): %s", nu, nv, p, q, e.msg);
-		exit(1);
-	}
-	memcpy(s->U, U, sizeof(double) * (size_t)(nu + p + 1));
-	memcpy(s->V, V, sizeof(double) * (size_t)(nv + q + 1));
-	memcpy(s->P, P, sizeof(double) * 4 * (size_t)(nu * nv));
-	s->rational = rational;
-}
 
 /*
  * Bilinear: S = (1-u)(1-v) P00 + (1-u) v P01 + u (1-v) P10 + u v P11 on

@@ -10,6 +10,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "files.h"
 #include "format.h"
 #include "out.h"
 #include "svg.h"
@@ -102,23 +103,6 @@ test_window(void)
 	ok(px[0] == 250 && px[1] == 0, "window: (2,1) at (250,0)");
 }
 
-/* Read a document from text. */
-static int
-doc_of(const char *text, struct dm_doc *doc)
-{
-	struct dm_err e;
-	FILE *f = fmemopen((void *)text, strlen(text), "r");
-	int rc;
-
-	if (f == NULL)
-		return -1;
-	rc = dm_read(f, "<test>", doc, &e);
-	fclose(f);
-	if (rc < 0)
-		diag("%s:%ld: %s", e.file, e.line, e.msg);
-	return rc;
-}
-
 /* The picture of doc, as a string (malloc'd). */
 static char *
 picture(const struct dm_doc *doc, struct svg_view *v, int layers)
@@ -126,30 +110,18 @@ picture(const struct dm_doc *doc, struct svg_view *v, int layers)
 	char path[] = "/tmp/test_svg.XXXXXX";
 	struct dm_out o;
 	struct dm_err e;
-	char *buf;
-	long n;
-	FILE *f;
+	char *buf = NULL;
+	size_t n;
 	int fd = mkstemp(path);
 
 	if (fd < 0)
 		return NULL;
 	close(fd);
-	if (out_open(&o, path, &e) < 0)
-		return NULL;
-	svg_write(&o, doc, v, layers);
-	if (out_close(&o, 1, &e) < 0 || (f = fopen(path, "r")) == NULL)
-		return NULL;
-	fseek(f, 0, SEEK_END);
-	n = ftell(f);
-	rewind(f);
-	buf = malloc((size_t)n + 1);
-	if (buf && fread(buf, 1, (size_t)n, f) != (size_t)n) {
-		free(buf);
-		buf = NULL;
+	if (out_open(&o, path, &e) == 0) {
+		svg_write(&o, doc, v, layers);
+		if (out_close(&o, 1, &e) == 0)
+			buf = slurp(path, &n);
 	}
-	if (buf)
-		buf[n] = '\0';
-	fclose(f);
 	remove(path);
 	return buf;
 }
@@ -162,7 +134,7 @@ test_fit_and_write(void)
 	char *s;
 
 	/* a line from (0,0) to (4,2): box [0,4] x [0,2], margin 24 of 480 */
-	if (!ok(doc_of("curve line\ndegree 1\ncp 0 0 0\ncp 4 2 0\nend\n", &doc) == 0,
+	if (!ok(doc_of_text("curve line\ndegree 1\ncp 0 0 0\ncp 4 2 0\nend\n", &doc, NULL) == 0,
 	    "fit: read the line"))
 		return;
 	svg_view_init(&v, 0, 90, 640, 480);
@@ -181,7 +153,7 @@ test_fit_and_write(void)
 	dm_doc_free(&doc);
 
 	/* a point: a unit window around it, s = min(592, 432) */
-	if (doc_of("curve p\ndegree 1\ncp 1 2 3\ncp 1 2 3\nend\n", &doc) == 0) {
+	if (doc_of_text("curve p\ndegree 1\ncp 1 2 3\ncp 1 2 3\nend\n", &doc, NULL) == 0) {
 		svg_view_init(&v, 0, 90, 640, 480);
 		svg_fit(&v, &doc, SVG_DEFAULT_LAYERS);
 		ok(v.x0 == 0.5 && v.x1 == 1.5 && v.y0 == 1.5 && v.y1 == 2.5 &&
@@ -190,7 +162,7 @@ test_fit_and_write(void)
 	}
 
 	/* a -b window is kept by svg_fit */
-	if (doc_of("curve line\ndegree 1\ncp 0 0 0\ncp 4 2 0\nend\n", &doc) == 0) {
+	if (doc_of_text("curve line\ndegree 1\ncp 0 0 0\ncp 4 2 0\nend\n", &doc, NULL) == 0) {
 		svg_view_init(&v, 0, 90, 640, 480);
 		svg_view_window(&v, -1, -1, 1, 1);
 		svg_fit(&v, &doc, SVG_DEFAULT_LAYERS);

@@ -18,28 +18,13 @@
 
 #include "curve.h"
 #include "extrude.h"
+#include "objects.h"
 #include "revolve.h"
 #include "surface.h"
 #include "tap.h"
 
 #define PI 3.141592653589793238462643383279502884
 #define TOL 1e-12
-
-static void
-make_curve(struct dm_curve *c, int n, int p, const double *U, const double *P,
-    int rational)
-{
-	int i;
-
-	if (curve_alloc(c, n, p, NULL) < 0)
-		abort();
-	memcpy(c->U, U, sizeof(double) * (size_t)(n + p + 1));
-	for (i = 0; i < n; i++) {
-		memcpy(c->P + 4 * i, P + (rational ? 4 : 3) * i, sizeof(double) * 3);
-		c->P[4 * i + 3] = rational ? P[4 * i + 3] : 1;
-	}
-	c->rational = rational;
-}
 
 static double
 dot3(const double *a, const double *b)
@@ -187,9 +172,9 @@ main(void)
 	size_t a, x;
 	int i, j, k;
 
-	make_curve(&cubic, 6, 3, U3, P3, 0);
+	make_curve_xyz(&cubic, 6, 3, U3, P3);
 	make_curve(&quarter, 3, 2, U2, P2, 1);
-	make_curve(&line, 2, 1, U1, P1, 0);
+	make_curve_xyz(&line, 2, 1, U1, P1);
 
 	for (x = 0; x < sizeof axes / sizeof axes[0]; x++)
 		for (a = 0; a < sizeof angles / sizeof angles[0]; a++) {
