@@ -222,11 +222,12 @@ bad_curve() {
 }
 
 @test "dmeval reads standard input, and - names it" {
-	a=$("$BIN/dmeval" -n 7 "$T/circle.dm")
-	b=$("$BIN/dmeval" -n 7 < "$T/circle.dm")
-	c=$("$BIN/dmeval" -n 7 - < "$T/circle.dm")
-	[ "$a" = "$b" ]
-	[ "$a" = "$c" ]
+	# C(t) = (2t, 4t(1-t), 0) at t = 0, 1/2, 1, from a file, from
+	# standard input and from -
+	want=$(printf '0 0 0\n1 1 0\n2 0 0')
+	[ "$("$BIN/dmeval" -n 3 "$T/bezier.dm")" = "$want" ]
+	[ "$("$BIN/dmeval" -n 3 < "$T/bezier.dm")" = "$want" ]
+	[ "$("$BIN/dmeval" -n 3 - < "$T/bezier.dm")" = "$want" ]
 }
 
 @test "dmeval -o FILE writes the file only, and leaves it alone on failure" {
