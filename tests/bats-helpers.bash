@@ -53,3 +53,33 @@ max_within() {
 	awk -v tol="$2" "NF { e = ($1); if (e < 0) e = -e; if (e > m) m = e; n++ }
 	    END { printf \"max %.3g over %d lines\\n\", m, n; exit !(n > 0 && m <= tol + 0) }"
 }
+
+# data_object NAME: data/NAME without its comment lines and its "dm 1"
+# header, so that its first line is the first object's record: the line
+# numbers a test expects count from there, whatever data/ says about the
+# file in its comments.
+data_object() {
+	grep -v -e '^#' -e '^dm 1$' "$BATS_TEST_DIRNAME/../data/$1"
+}
+
+# straight_curve N [NAME]: a cubic B-spline of N control points evenly
+# spaced from (0, 0, 0) to (1, 0, 0) (a straight beam; default knots),
+# named NAME when given.
+straight_curve() {
+	awk -v n="$1" -v name="$2" 'BEGIN { print (name == "" ? "curve" : "curve " name); print "degree 3"
+		for (i = 0; i < n; i++) print "cp", i / (n - 1), 0, 0; print "end" }'
+}
+
+# constraint_check OUT TOL: each point/deriv record of OUT (dmsolve's
+# output, one curve) holds on OUT's curve to TOL, evaluated in 3D by dmeval
+# at the record's parameter.
+constraint_check() {
+	local out="$1" tol="$2" k t x y z
+	grep -E '^(point|deriv) ' "$out" | while read -r kw a b c d e f; do
+		if [ "$kw" = point ]; then k=0 t=$a x=$b y=$c z=$d
+		else k=$a t=$b x=$c y=$d z=$e; fi
+		"$BIN/dmeval" -d "$k" -t "$t" "$out" |
+		    awk -v k="$k" -v x="$x" -v y="$y" -v z="$z" \
+		    '{ c = 3 * k; print $(c + 1) - x; print $(c + 2) - y; print $(c + 3) - z }'
+	done | max_within '$1' "$tol"
+}

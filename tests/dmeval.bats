@@ -13,23 +13,8 @@ load bats-helpers
 setup() {
 	: "${BIN:=$BATS_TEST_DIRNAME/../bin}"
 	T=$BATS_TEST_TMPDIR
-	cat > "$T/circle.dm" <<-'EOF'
 	# the rational quadratic unit circle
-	dm 1
-	curve circle
-	degree 2
-	knots 0 0 0 0.25 0.25 0.5 0.5 0.75 0.75 1 1 1
-	cp 1 0 0 1
-	cp 1 1 0 0.7071067811865476
-	cp 0 1 0 1
-	cp -1 1 0 0.7071067811865476
-	cp -1 0 0 1
-	cp -1 -1 0 0.7071067811865476
-	cp 0 -1 0 1
-	cp 1 -1 0 0.7071067811865476
-	cp 1 0 0 1
-	end
-	EOF
+	cp "$BATS_TEST_DIRNAME/../data/circle.dm" "$T/circle.dm"
 	# C(t) = (1-t)^2 P0 + 2t(1-t) P1 + t^2 P2 = (2t, 4t(1-t), 0):
 	# C' = (2, 4 - 8t, 0), C'' = (0, -8, 0), C''' = 0
 	cat > "$T/bezier.dm" <<-'EOF'

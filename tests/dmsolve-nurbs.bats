@@ -9,7 +9,6 @@
 bats_require_minimum_version 1.5.0
 
 load bats-helpers
-load dmsolve-helpers
 
 setup() {
 	: "${BIN:=$BATS_TEST_DIRNAME/../bin}"

@@ -9,27 +9,14 @@
 bats_require_minimum_version 1.5.0
 
 load bats-helpers
-load dmsolve-helpers
 
 setup() {
 	: "${BIN:=$BATS_TEST_DIRNAME/../bin}"
 	T=$BATS_TEST_TMPDIR
 	D=$BATS_TEST_DIRNAME/../data
-	cat > "$T/curve.dm" <<-'EOF'
-	curve ex1
-	degree 3
-	knots 0 0 0 0 0.3 0.7 1 1 1 1
-	cp 0 0 0
-	cp 1 2 0
-	cp 3 3 0
-	cp 5 3 0
-	cp 7 2 0
-	cp 8 0 0
-	end
-	EOF
+	data_object ex1-curve.dm > "$T/curve.dm"
 	# a straight cubic beam along x, 9 control points
-	awk 'BEGIN { print "curve beam"; print "degree 3"
-		for (i = 0; i < 9; i++) print "cp", i / 8, 0, 0; print "end" }' > "$T/beam.dm"
+	straight_curve 9 beam > "$T/beam.dm"
 }
 
 @test "example 1: the five point constraints hold (penalty to 1e-7, exact to 1e-12)" {
@@ -106,9 +93,7 @@ setup() {
 }
 
 @test "rest mode: a drag moves its point; the elastic foundation keeps the rest in place" {
-	awk 'BEGIN { print "curve line"; print "degree 3"
-		for (i = 0; i < 30; i++) print "cp", i / 29, 0, 0; print "end"
-		print "drag 0.5 0 0 0.5 0.1 0" }' > "$T/line.dm"
+	{ straight_curve 30 line; echo 'drag 0.5 0 0 0.5 0.1 0'; } > "$T/line.dm"
 	"$BIN/dmsolve" -x -r -g 1e6 "$T/line.dm" > "$T/g.dm"
 	constraint_check "$T/g.dm" 1e-12
 	# far from the drag (t < 0.2) the curve has not moved: 1e-4 of the drag
@@ -165,7 +150,7 @@ setup() {
 	# the block's own alpha is used when -a is not given
 	"$BIN/dmsolve" "$T/k.dm" > /dev/null
 	# a block for another curve (the reader checks its size)
-	awk 'BEGIN { print "curve"; print "degree 3"; for (i = 0; i < 7; i++) print "cp", i, 0, 0; print "end" }' > "$T/seven.dm"
+	straight_curve 7 > "$T/seven.dm"
 	sed -n '/^stiffness/,/^end/p' "$T/k.dm" > "$T/block"
 	{ cat "$T/seven.dm" "$T/block"; echo 'point 0 0 0 0'; echo 'point 1 1 0 0'; } > "$T/wrong.dm"
 	line=$(grep -n '^band' "$T/wrong.dm" | cut -d: -f1)
@@ -195,9 +180,7 @@ setup() {
 }
 
 @test "a system beyond double precision is refused, not answered with noise" {
-	awk 'BEGIN { print "curve big"; print "degree 3"
-		for (i = 0; i < 100000; i++) print "cp", i / 99999, 0, 0; print "end"
-		print "point 0 0 0 0"; print "point 1 1 0 0"; print "point 0.5 0.5 1 0" }' > "$T/big.dm"
+	{ straight_curve 100000 big; printf 'point 0 0 0 0\npoint 1 1 0 0\npoint 0.5 0.5 1 0\n'; } > "$T/big.dm"
 	expect_bad_input "dmsolve: $T/big.dm:1: " "cannot be solved accurately: condition estimate ~1e" \
 	    "$BIN/dmsolve" -b 1 "$T/big.dm"
 	# stretching alone is well within double precision at this size

@@ -41,19 +41,8 @@ setup() {
 	cp 4 0 0
 	end
 	EOF
-	cat > "$T/ex1.dm" <<-'EOF'
-	curve ex1
-	degree 3
-	knots 0 0 0 0 0.3 0.7 1 1 1 1
-	cp 0 0 0
-	cp 1 2 0
-	cp 3 3 0
-	cp 5 3 0
-	cp 7 2 0
-	cp 8 0 0
-	end
-	point 0.5 4 4 0
-	EOF
+	# the curve of Example 1 and one point constraint
+	{ data_object ex1-curve.dm; echo 'point 0.5 4 4 0'; } > "$T/ex1.dm"
 }
 
 @test "dmstiff -e: energy of the straight line C(t) = t is alpha / 2" {
@@ -137,6 +126,6 @@ setup() {
 @test "dmstiff: bad input is exit 1, one line naming file and line, nothing on stdout" {
 	printf 'curve\ndegree 3\ncp 0 0 0\ncp 1 1 1\nend\n' > "$T/short.dm"
 	expect_bad_input "dmstiff: $T/short.dm:" "" "$BIN/dmstiff" "$T/short.dm"
-	awk 'BEGIN { print "curve"; print "degree 3"; for (i = 0; i < 5001; i++) print "cp", i, 0, 0; print "end" }' > "$T/big.dm"
+	straight_curve 5001 > "$T/big.dm"
 	expect_bad_input "dmstiff: $T/big.dm:1: " "5000" "$BIN/dmstiff" -d "$T/big.dm"
 }
