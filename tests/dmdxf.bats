@@ -236,6 +236,16 @@ EOF"
 		"$BIN/dmdxf" $f "$T/rec.dm" > "$T/a.dxf"
 		"$BIN/dmdxf" $f -o "$T/b.dxf" < "$T/plain.dm"
 		cmp "$T/a.dxf" "$T/b.dxf"
+		# the curve and the surface, nothing for the records: a POLYLINE
+		# (or SPLINE) and a polyface (or 3DFACEs), no POINT
+		case $f in
+		-s) want="1 1 0 0" ;;
+		-f) want="1 0 1 0" ;;
+		*) want="2 0 0 0" ;;
+		esac
+		got=$(pairs "$T/b.dxf" | awk -F '\t' '$1 == 0 { n[$2]++ }
+		    END { print n["POLYLINE"] + 0, n["SPLINE"] + 0, (n["3DFACE"] > 0), n["POINT"] + 0 }')
+		[ "$got" = "$want" ] || { echo "$f: $got, want $want"; false; }
 	done
 }
 

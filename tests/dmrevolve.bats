@@ -152,8 +152,12 @@ check() {
 }
 
 @test "dmrevolve: output is deterministic and -o writes the same bytes" {
+	# the surface of stdout is the revolution (check leaves it in s.dm)
+	run check "$S/vase.dm" "-A 1,2,3,0.3,0.4,0.5" 1 2 3 0.3 0.4 0.5 200
+	[ "$output" = "bad 0 of 493; end bad 0; seam open" ]
 	"$BIN/dmrevolve" -A 1,2,3,0.3,0.4,0.5 -t 200 "$S/vase.dm" > "$T/a"
 	"$BIN/dmrevolve" -A 1,2,3,0.3,0.4,0.5 -t 200 -o "$T/b" < "$S/vase.dm"
+	cmp "$T/s.dm" "$T/a"
 	cmp "$T/a" "$T/b"
 }
 

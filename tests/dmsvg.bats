@@ -234,6 +234,13 @@ s.hausdorff(svg, ref, 0.3, "surface-1")
 	[ "$status" -eq 0 ]
 	[ -z "$output" ]
 	cmp "$T/1.svg" "$T/3.svg"
+	# and they are the picture of the two arches: 6 control points and
+	# the 4 distinct knots 0 .3 .7 1 each, both named
+	$CHECK xml "$T/3.svg"
+	$CHECK count "$T/3.svg" points-1 circle 6
+	$CHECK count "$T/3.svg" points-2 circle 6
+	$CHECK count "$T/3.svg" knots-1 line 4
+	$CHECK text "$T/3.svg" layer-legend "arch (before)"
 }
 
 @test "dmsvg: -l chooses the layers" {
