@@ -143,12 +143,20 @@ setup() {
 }
 
 @test "a stiffness block that does not match is an error" {
-	printf 'point 0 0 0 0\npoint 1 8 0 0\n' >> "$T/curve.dm"
+	# the middle point makes stretching and bending pull against each other
+	printf 'point 0 0 0 0\npoint 0.5 4 4 0\npoint 1 8 0 0\n' >> "$T/curve.dm"
 	"$BIN/dmstiff" -a 2 "$T/curve.dm" > "$T/k.dm"
 	line=$(grep -n '^stiffness' "$T/k.dm" | cut -d: -f1)
 	expect_bad_input "dmsolve: $T/k.dm:$line: " "alpha" "$BIN/dmsolve" -a 1 "$T/k.dm"
-	# the block's own alpha is used when -a is not given
-	"$BIN/dmsolve" "$T/k.dm" > /dev/null
+	# the block's own alpha is used when -a is not given: the curve of
+	# -a 2, not that of the default alpha 1
+	"$BIN/dmsolve" "$T/k.dm" | grep '^cp' > "$T/block.cp"
+	"$BIN/dmsolve" -a 2 "$T/curve.dm" | grep '^cp' > "$T/a2.cp"
+	"$BIN/dmsolve" "$T/curve.dm" | grep '^cp' > "$T/a1.cp"
+	paste "$T/a2.cp" "$T/block.cp" | awk '{ for (k = 2; k <= 4; k++) print $k - $(k + 4) }' |
+	    max_within '$1' 1e-12
+	paste "$T/a1.cp" "$T/block.cp" | awk '{ for (k = 2; k <= 4; k++) print $k - $(k + 4) }' |
+	    awk '{ e = $1 < 0 ? -$1 : $1; if (e > m) m = e } END { exit !(m > 1e-3) }'
 	# a block for another curve (the reader checks its size)
 	straight_curve 7 > "$T/seven.dm"
 	sed -n '/^stiffness/,/^end/p' "$T/k.dm" > "$T/block"
