@@ -57,6 +57,9 @@ point_of() {
 @test "dmsvg: a mistaken transform fails the check (the check can fail)" {
 	"$BIN/dmsvg" -v 30,40 -s 500x400 -b -3,-2,3,4 "$T/helix.dm" > "$T/h.svg"
 	"$BIN/dmeval" -n 4001 "$T/helix.dm" > "$T/h.pts"
+	# the right transform passes on this picture, so each failure below is
+	# the mistake's, not a picture the check cannot read
+	$CHECK path "$T/h.svg" 30,40,500,400,-3,-2,3,4,0 curve-1 "$T/h.pts" 0.25
 	run $CHECK path "$T/h.svg" 30,41,500,400,-3,-2,3,4,0 curve-1 "$T/h.pts" 0.25
 	[ "$status" -eq 1 ]
 	run $CHECK path "$T/h.svg" 30,40,500,400,-3,-2,3,4.01,0 curve-1 "$T/h.pts" 0.25
