@@ -57,6 +57,9 @@ point_of() {
 @test "dmsvg: a mistaken transform fails the check (the check can fail)" {
 	"$BIN/dmsvg" -v 30,40 -s 500x400 -b -3,-2,3,4 "$T/helix.dm" > "$T/h.svg"
 	"$BIN/dmeval" -n 4001 "$T/helix.dm" > "$T/h.pts"
+	# the right transform passes on this picture, so each failure below is
+	# the mistake's, not a picture the check cannot read
+	$CHECK path "$T/h.svg" 30,40,500,400,-3,-2,3,4,0 curve-1 "$T/h.pts" 0.25
 	run $CHECK path "$T/h.svg" 30,41,500,400,-3,-2,3,4,0 curve-1 "$T/h.pts" 0.25
 	[ "$status" -eq 1 ]
 	run $CHECK path "$T/h.svg" 30,40,500,400,-3,-2,3,4.01,0 curve-1 "$T/h.pts" 0.25
@@ -234,6 +237,13 @@ s.hausdorff(svg, ref, 0.3, "surface-1")
 	[ "$status" -eq 0 ]
 	[ -z "$output" ]
 	cmp "$T/1.svg" "$T/3.svg"
+	# and they are the picture of the two arches: 6 control points and
+	# the 4 distinct knots 0 .3 .7 1 each, both named
+	$CHECK xml "$T/3.svg"
+	$CHECK count "$T/3.svg" points-1 circle 6
+	$CHECK count "$T/3.svg" points-2 circle 6
+	$CHECK count "$T/3.svg" knots-1 line 4
+	$CHECK text "$T/3.svg" layer-legend "arch (before)"
 }
 
 @test "dmsvg: -l chooses the layers" {
