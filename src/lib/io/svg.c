@@ -12,6 +12,7 @@
 #include "curve.h"
 #include "dmlimits.h"
 #include "invert.h"
+#include "sample.h"
 #include "surface.h"
 #include "svg.h"
 
@@ -193,32 +194,6 @@ pixel_dir(const struct svg_view *v, const double d[3], double px[2])
 	px[1] = -v->scale * xy[1];
 }
 
-/* ---- bounding boxes ---- */
-
-struct bbox {
-	double x0, y0, x1, y1;
-	int empty;
-};
-
-static void
-bbox_add(struct bbox *b, const double xy[2])
-{
-	if (b->empty) {
-		b->x0 = b->x1 = xy[0];
-		b->y0 = b->y1 = xy[1];
-		b->empty = 0;
-		return;
-	}
-	if (xy[0] < b->x0)
-		b->x0 = xy[0];
-	if (xy[0] > b->x1)
-		b->x1 = xy[0];
-	if (xy[1] < b->y0)
-		b->y0 = xy[1];
-	if (xy[1] > b->y1)
-		b->y1 = xy[1];
-}
-
 /* ---- output of numbers and text ---- */
 
 /* A pixel coordinate, rounded to 1/100, trailing zeros dropped. */
@@ -347,10 +322,6 @@ text_chars(const char *s)
 
 /* ---- sinks: where the geometry goes ---- */
 
-struct rect {
-	double x0, y0, x1, y1;
-};
-
 enum sink_mode {
 	SINK_FIT,	/* grow a bounding box, in view coordinates */
 	SINK_DRAW,	/* write a path element, in pixels */
@@ -375,9 +346,9 @@ struct sink {
 	int opened;
 	long long last[2];	/* last point written, in 1/100 pixel */
 	int npts;		/* points on the current line of d */
-	struct rect clip;
-	struct bbox *bb;	/* SINK_FIT */
-	const struct rect *box;	/* SINK_COUNT: NCORNER boxes and their counts */
+	struct dm_extent clip;
+	struct dm_extent *bb;	/* SINK_FIT */
+	const struct dm_extent *box;	/* SINK_COUNT: NCORNER boxes and their counts */
 	long *hits;
 	int have_prev;
 	double prev[2];		/* last point given, unclipped */
@@ -391,10 +362,10 @@ sink_init(struct sink *k, enum sink_mode mode, const struct svg_view *v, double 
 	k->mode = mode;
 	k->v = v;
 	k->tol = tol;
-	k->clip.x0 = -v->width;
-	k->clip.y0 = -v->height;
-	k->clip.x1 = 2.0 * v->width;
-	k->clip.y1 = 2.0 * v->height;
+	k->clip.lo[0] = -v->width;
+	k->clip.lo[1] = -v->height;
+	k->clip.hi[0] = 2.0 * v->width;
+	k->clip.hi[1] = 2.0 * v->height;
 }
 
 /* A world point in the sink's units (view coordinates or pixels). */
@@ -409,13 +380,13 @@ sink_map(const struct sink *k, const double p[3], double xy[2])
 
 /* Liang-Barsky: clip a + s (b - a), s in [0, 1], to r; 0 when nothing is left. */
 static int
-clip_segment(const struct rect *rc, const double a[2], const double b[2],
+clip_segment(const struct dm_extent *rc, const double a[2], const double b[2],
     double ca[2], double cb[2])
 {
 	double s0 = 0, s1 = 1, d[2] = { b[0] - a[0], b[1] - a[1] };
 	double pq[4][2] = {
-		{ -d[0], a[0] - rc->x0 }, { d[0], rc->x1 - a[0] },
-		{ -d[1], a[1] - rc->y0 }, { d[1], rc->y1 - a[1] }
+		{ -d[0], a[0] - rc->lo[0] }, { d[0], rc->hi[0] - a[0] },
+		{ -d[1], a[1] - rc->lo[1] }, { d[1], rc->hi[1] - a[1] }
 	};
 	int i;
 
@@ -484,7 +455,7 @@ sink_xy(struct sink *k, const double xy[2])
 	double ca[2], cb[2];
 
 	if (k->mode == SINK_FIT) {
-		bbox_add(k->bb, xy);
+		extent_add(k->bb, 2, xy, 1, 2);
 		return;
 	}
 	if (!k->have_prev) {
@@ -541,176 +512,46 @@ sink_arrow(struct sink *k, const double p[3], const double d[2])
 	count_segment(k, a, b);
 }
 
-/* ---- what is sampled: a curve, or an iso-parameter line of a surface ---- */
-
-struct src {
-	const struct dm_curve *c;
-	const struct dm_surface *s;
-	int vary_v;		/* surface: v varies, u = fixed (else the converse) */
-	double fixed;
-};
+/* ---- sampling: a curve, or an iso-parameter line of a surface ---- */
 
 static void
-src_point(const struct src *f, double t, double p[3])
+map_cb(void *ctx, const double p[3], double *xy)
 {
-	if (f->c)
-		curve_point(f->c, t, p);
-	else if (f->vary_v)
-		surface_point(f->s, f->fixed, t, p);
-	else
-		surface_point(f->s, t, f->fixed, p);
+	sink_map(ctx, p, xy);
 }
 
-/* Distance of m from the segment [a, b]. */
-static double
-seg_dist(const double m[2], const double a[2], const double b[2])
-{
-	double d[2] = { b[0] - a[0], b[1] - a[1] };
-	double e[2] = { m[0] - a[0], m[1] - a[1] };
-	double dd = d[0] * d[0] + d[1] * d[1], s;
-
-	if (dd == 0)
-		return hypot(e[0], e[1]);
-	s = (e[0] * d[0] + e[1] * d[1]) / dd;
-	if (s < 0)
-		s = 0;
-	if (s > 1)
-		s = 1;
-	return hypot(e[0] - s * d[0], e[1] - s * d[1]);
-}
-
-/* All three points beyond one edge of the clip rectangle. */
 static int
-outside(const struct sink *k, const double a[2], const double m[2], const double b[2])
+emit_cb(void *ctx, double t, const double *xy)
 {
-	const struct rect *c = &k->clip;
-
-	if (k->mode == SINK_FIT)
-		return 0;
-	return (a[0] < c->x0 && m[0] < c->x0 && b[0] < c->x0) ||
-	    (a[0] > c->x1 && m[0] > c->x1 && b[0] > c->x1) ||
-	    (a[1] < c->y0 && m[1] < c->y0 && b[1] < c->y0) ||
-	    (a[1] > c->y1 && m[1] > c->y1 && b[1] > c->y1);
+	(void)t;
+	sink_xy(ctx, xy);
+	return 0;
 }
 
 /*
- * Recursive halving of [ta, tb] (a and b are its ends, given already):
- * emits the points after a, up to and including b.
+ * One polyline of f into k, in k's units, by the sampler with the depths
+ * and the tolerance above: a span whose control points are flat (or,
+ * drawing or counting, lie beyond the clipping rectangle) is its chord,
+ * and a piece that stands is drawn through its middle.
  */
 static void
-sample_piece(const struct src *f, struct sink *k, double ta, const double a[2],
-    double tb, const double b[2], int depth)
+sample_line(const struct sample_src *f, struct sink *k)
 {
-	double tm = 0.5 * (ta + tb), p[3], m[2];
+	struct sample_opts o = { 2, map_cb, k->tol, 1, SAMPLE_MINDEPTH,
+	    SAMPLE_MAXDEPTH, SAMPLE_MID, 1, 1, NULL };
 
-	src_point(f, tm, p);
-	sink_map(k, p, m);
-	if (depth < SAMPLE_MINDEPTH || (depth < SAMPLE_MAXDEPTH &&
-	    !outside(k, a, m, b) && seg_dist(m, a, b) > k->tol)) {
-		sample_piece(f, k, ta, a, tm, m, depth + 1);
-		sample_piece(f, k, tm, m, tb, b, depth + 1);
-	} else {
-		sink_xy(k, m);
-		sink_xy(k, b);
-	}
-}
-
-/*
- * Whether span i of f needs no sampling inside: when every control point
- * acting on it lies within tol of the chord ab, or all lie beyond one edge
- * of the clipping rectangle.  The span lies in the convex hull of those
- * points (positive weights: NURBS Book P4.4 and its tensor-product form),
- * and the distance to a segment is convex, largest at a vertex of the
- * hull, so both tests are exact.
- */
-static int
-span_simple(const struct src *f, const struct sink *k, int i, const double a[2],
-    const double b[2])
-{
-	const struct dm_surface *s = f->s;
-	const double *P;
-	double xy[2];
-	int r0, r1, c0, c1, r, c, nv, flat = 1, side[4] = { 1, 1, 1, 1 };
-
-	if (f->c) {
-		P = f->c->P;
-		nv = 1;
-		r0 = i - f->c->p;
-		r1 = i;
-		c0 = c1 = 0;
-	} else {
-		P = s->P;
-		nv = s->nv;
-		if (f->vary_v) {
-			r1 = find_span(s->nu, s->p, f->fixed, s->U);
-			r0 = r1 - s->p;
-			c0 = i - s->q;
-			c1 = i;
-		} else {
-			r0 = i - s->p;
-			r1 = i;
-			c1 = find_span(s->nv, s->q, f->fixed, s->V);
-			c0 = c1 - s->q;
-		}
-	}
-	for (r = r0; r <= r1; r++) {
-		for (c = c0; c <= c1; c++) {
-			sink_map(k, P + 4 * ((long)r * nv + c), xy);
-			if (flat && seg_dist(xy, a, b) > k->tol)
-				flat = 0;
-			side[0] &= xy[0] < k->clip.x0;
-			side[1] &= xy[0] > k->clip.x1;
-			side[2] &= xy[1] < k->clip.y0;
-			side[3] &= xy[1] > k->clip.y1;
-		}
-	}
-	if (k->mode == SINK_FIT)
-		return flat;
-	return flat || side[0] || side[1] || side[2] || side[3];
-}
-
-/* Sample f over the knot spans of U (n functions, degree p), one polyline. */
-static void
-sample_spans(const struct src *f, struct sink *k, const double *U, int n, int p)
-{
-	double pt[3], a[2], b[2];
-	int i;
-
-	src_point(f, U[p], pt);
-	sink_map(k, pt, a);
-	sink_xy(k, a);
-	for (i = p; i < n; i++) {
-		if (!(U[i] < U[i + 1]))
-			continue;
-		src_point(f, U[i + 1], pt);
-		sink_map(k, pt, b);
-		if (span_simple(f, k, i, a, b))
-			sink_xy(k, b);
-		else
-			sample_piece(f, k, U[i], a, U[i + 1], b, 0);
-		a[0] = b[0];
-		a[1] = b[1];
-	}
+	if (k->mode != SINK_FIT)
+		o.box = &k->clip;
+	sample_walk(f, &o, emit_cb, k);
 	sink_end(k);
 }
 
 static void
 sample_curve(const struct dm_curve *c, struct sink *k)
 {
-	struct src f = { c, NULL, 0, 0 };
+	struct sample_src f = { c, NULL, 0, 0 };
 
-	sample_spans(&f, k, c->U, c->n, c->p);
-}
-
-static int
-count_spans(const double *U, int n, int p)
-{
-	int i, ns = 0;
-
-	for (i = p; i < n; i++)
-		if (U[i] < U[i + 1])
-			ns++;
-	return ns;
+	sample_line(&f, k);
 }
 
 /*
@@ -724,11 +565,9 @@ sample_isolines(const struct dm_surface *s, int vary_v, struct sink *k)
 {
 	const double *U = vary_v ? s->U : s->V;
 	int n = vary_v ? s->nu : s->nv, p = vary_v ? s->p : s->q;
-	const double *W = vary_v ? s->V : s->U;
-	int wn = vary_v ? s->nv : s->nu, wp = vary_v ? s->q : s->p;
-	int ns = count_spans(U, n, p), stride, sub, i, j, seen = 0;
+	int ns = sample_nspans(U, n, p), stride, sub, i, j, seen = 0;
 	double lo = U[p], hi;
-	struct src f = { NULL, s, vary_v, 0 };
+	struct sample_src f = { NULL, s, vary_v, 0 };
 
 	stride = (ns + SURF_LINES - 1) / SURF_LINES;
 	sub = ns >= SURF_MININT ? 1 : (SURF_MININT + ns - 1) / ns;
@@ -741,12 +580,12 @@ sample_isolines(const struct dm_surface *s, int vary_v, struct sink *k)
 		hi = U[i + 1];
 		for (j = 0; j < sub; j++) {
 			f.fixed = lo + (hi - lo) * j / sub;
-			sample_spans(&f, k, W, wn, wp);
+			sample_line(&f, k);
 		}
 		lo = hi;
 	}
 	f.fixed = U[n];
-	sample_spans(&f, k, W, wn, wp);
+	sample_line(&f, k);
 }
 
 /* ---- constraints ---- */
@@ -929,21 +768,21 @@ trace(struct sink *k, const struct dm_doc *doc, int layers)
 /* ---- fitting ---- */
 
 static void
-add_points(struct bbox *b, const struct svg_view *v, const double *P, long n)
+add_points(struct dm_extent *b, const struct svg_view *v, const double *P, long n)
 {
 	double xy[2];
 	long i;
 
 	for (i = 0; i < n; i++) {
 		svg_project(v, P + 4 * i, xy);
-		bbox_add(b, xy);
+		extent_add(b, 2, xy, 1, 2);
 	}
 }
 
 void
 svg_fit(struct svg_view *v, const struct dm_doc *doc, int layers)
 {
-	struct bbox hull = { 0, 0, 0, 0, 1 }, box = { 0, 0, 0, 0, 1 };
+	struct dm_extent hull = { { 0 }, { 0 }, 0 }, box = { { 0 }, { 0 }, 0 };
 	struct sink k;
 	int i;
 
@@ -959,16 +798,16 @@ svg_fit(struct svg_view *v, const struct dm_doc *doc, int layers)
 			add_points(&hull, v, ob->surface.P,
 			    (long)ob->surface.nu * ob->surface.nv);
 	}
-	sink_init(&k, SINK_FIT, v, hull.empty ? 0 :
-	    1e-4 * fmax(hull.x1 - hull.x0, hull.y1 - hull.y0));
+	sink_init(&k, SINK_FIT, v, hull.n == 0 ? 0 :
+	    1e-4 * fmax(hull.hi[0] - hull.lo[0], hull.hi[1] - hull.lo[1]));
 	k.bb = &box;
 	trace(&k, doc, layers);
-	if (box.empty)
+	if (box.n == 0)
 		return;		/* nothing drawn: the default window */
-	v->x0 = box.x0;
-	v->y0 = box.y0;
-	v->x1 = box.x1;
-	v->y1 = box.y1;
+	v->x0 = box.lo[0];
+	v->y0 = box.lo[1];
+	v->x1 = box.hi[0];
+	v->y1 = box.hi[1];
 	if (v->x1 - v->x0 == 0 && v->y1 - v->y0 == 0) {
 		/* a single point: a window of one unit around it */
 		v->x0 -= 0.5;
@@ -1388,18 +1227,18 @@ static void
 legend_place(struct legend *lg, const struct dm_doc *doc, const struct svg_view *v,
     int layers)
 {
-	struct rect box[NCORNER];
+	struct dm_extent box[NCORNER];
 	long hits[NCORNER] = { 0, 0, 0, 0 };
 	struct sink k;
 	int i, best = 0;
 
 	for (i = 0; i < NCORNER; i++) {
-		box[i].x0 = i % 2 == 0 ? LEGEND_GAP : v->width - LEGEND_GAP - lg->w;
-		box[i].y0 = i < 2 ? LEGEND_GAP : v->height - LEGEND_GAP - lg->h;
-		box[i].x1 = box[i].x0 + lg->w + LEGEND_PAD;
-		box[i].y1 = box[i].y0 + lg->h + LEGEND_PAD;
-		box[i].x0 -= LEGEND_PAD;
-		box[i].y0 -= LEGEND_PAD;
+		box[i].lo[0] = i % 2 == 0 ? LEGEND_GAP : v->width - LEGEND_GAP - lg->w;
+		box[i].lo[1] = i < 2 ? LEGEND_GAP : v->height - LEGEND_GAP - lg->h;
+		box[i].hi[0] = box[i].lo[0] + lg->w + LEGEND_PAD;
+		box[i].hi[1] = box[i].lo[1] + lg->h + LEGEND_PAD;
+		box[i].lo[0] -= LEGEND_PAD;
+		box[i].lo[1] -= LEGEND_PAD;
 	}
 	sink_init(&k, SINK_COUNT, v, 1.0);
 	k.box = box;
@@ -1408,8 +1247,8 @@ legend_place(struct legend *lg, const struct dm_doc *doc, const struct svg_view 
 	for (i = 1; i < NCORNER; i++)
 		if (hits[i] < hits[best])
 			best = i;
-	lg->x = box[best].x0 + LEGEND_PAD;
-	lg->y = box[best].y0 + LEGEND_PAD;
+	lg->x = box[best].lo[0] + LEGEND_PAD;
+	lg->y = box[best].lo[1] + LEGEND_PAD;
 }
 
 static void
