@@ -18,6 +18,7 @@
 #include "curve.h"
 #include "dxf.h"
 #include "mem.h"
+#include "sample.h"
 #include "surface.h"
 
 /* ---- sampling ---- */
@@ -26,6 +27,7 @@ struct ptbuf {
 	double *p;
 	long n, cap;
 	long *budget;		/* points left for the whole drawing */
+	struct dm_err *e;	/* for push_cb */
 };
 
 static int
@@ -52,108 +54,74 @@ pt_push(struct ptbuf *b, const double x[3], struct dm_err *e)
 	return 0;
 }
 
+/* pt_push as the sampler's callback. */
+static int
+push_cb(void *ctx, double t, const double *x)
+{
+	struct ptbuf *b = ctx;
+
+	(void)t;
+	return pt_push(b, x, b->e);
+}
+
 /*
- * The parameters that split each non-empty knot span of [U_p, U_n] into
- * per equal parts, the end of the domain last: per * spans + 1 values.
+ * 0 when the budget holds the spans of [U_p, U_n] cut into per pieces
+ * each, their per * spans + 1 parameters; else -1 with e filled.
  */
 static int
-span_params(const double *U, int n, int p, long per, long budget, double **t,
-    long *nt, struct dm_err *e)
+span_check(const double *U, int n, int p, long per, long budget,
+    struct dm_err *e)
 {
-	long spans = 0, k = 0, j;
-	int s;
+	long spans = sample_nspans(U, n, p);
 
-	for (s = p; s < n; s++)
-		if (U[s] < U[s + 1])
-			spans++;
 	if (per > (budget - 1) / spans)
 		return dm_errf(e, NULL, 0,
 		    "%ld knot spans of %ld points each exceed %ld sampled points: ask for fewer (-n)",
 		    spans, per, DXF_MAXPOINTS);
-	*nt = per * spans + 1;
-	if ((*t = malloc(sizeof(double) * (size_t)*nt)) == NULL)
-		return dm_errc(e, DM_ENOMEM, NULL, 0, "out of memory for %ld parameters", *nt);
-	for (s = p; s < n; s++)
-		if (U[s] < U[s + 1])
-			for (j = 0; j < per; j++)
-				(*t)[k++] = U[s] + (U[s + 1] - U[s]) * (double)j / (double)per;
-	(*t)[k] = U[n];
 	return 0;
 }
 
-/* Distance of x from the segment ab. */
-static double
-seg_dist(const double x[3], const double a[3], const double b[3])
-{
-	double ab[3], ax[3], l2 = 0, s = 0, d = 0;
-	int k;
-
-	for (k = 0; k < 3; k++) {
-		ab[k] = b[k] - a[k];
-		ax[k] = x[k] - a[k];
-		l2 += ab[k] * ab[k];
-		s += ab[k] * ax[k];
-	}
-	s = l2 > 0 ? fmin(1, fmax(0, s / l2)) : 0;
-	for (k = 0; k < 3; k++)
-		d += (ax[k] - s * ab[k]) * (ax[k] - s * ab[k]);
-	return sqrt(d);
-}
-
-/*
- * Chord-height refinement of [t0, t1] (-e): the chord stands when the
- * curve at its quarter points is within tol of it, else it is halved, at
- * most DXF_MAXREFINE times.  Pushes the points after p0, p1 last.  The
- * quarter points, not the middle alone, catch an S-shaped piece whose
- * middle happens to lie on the chord.
- */
+/* The parameters of sample_params, in a new array *t of *nt. */
 static int
-refine(const struct dm_curve *c, double t0, const double p0[3], double t1,
-    const double p1[3], double tol, int depth, struct ptbuf *b, struct dm_err *e)
+span_params(const double *U, int n, int p, long per, long budget, double **t,
+    long *nt, struct dm_err *e)
 {
-	double q[3][3], worst = 0;
-	int k;
-
-	for (k = 0; k < 3; k++) {
-		curve_point(c, t0 + (t1 - t0) * (k + 1) / 4, q[k]);
-		worst = fmax(worst, seg_dist(q[k], p0, p1));
-	}
-	if (worst > tol && depth < DXF_MAXREFINE) {
-		double tm = t0 + (t1 - t0) / 2;
-
-		return refine(c, t0, p0, tm, q[1], tol, depth + 1, b, e) < 0 ||
-		    refine(c, tm, q[1], t1, p1, tol, depth + 1, b, e) < 0 ? -1 : 0;
-	}
-	return pt_push(b, p1, e);
+	if (span_check(U, n, p, per, budget, e) < 0)
+		return -1;
+	*nt = per * sample_nspans(U, n, p) + 1;
+	if ((*t = malloc(sizeof(double) * (size_t)*nt)) == NULL)
+		return dm_errc(e, DM_ENOMEM, NULL, 0, "out of memory for %ld parameters", *nt);
+	sample_params(U, n, p, per, *t);
+	return 0;
 }
 
 /* The largest extent of the control polygon, in halves so as not to overflow. */
 static double
 curve_size(const struct dm_curve *c)
 {
-	double lo, hi, size = 0;
-	int i, k;
+	struct dm_extent x = { { 0 }, { 0 }, 0 };
+	double size = 0;
+	int k;
 
-	for (k = 0; k < 3; k++) {
-		lo = hi = c->P[k];
-		for (i = 1; i < c->n; i++) {
-			lo = fmin(lo, c->P[4 * i + k]);
-			hi = fmax(hi, c->P[4 * i + k]);
-		}
-		size = fmax(size, hi / 2 - lo / 2);
-	}
+	extent_add(&x, 3, c->P, (size_t)c->n, 4);
+	for (k = 0; k < 3; k++)
+		size = fmax(size, x.hi[k] / 2 - x.lo[k] / 2);
 	return fmin(2 * size, DBL_MAX);
 }
 
+/*
+ * A curve's polyline: per pieces per span (-n), or with -e the sampler's
+ * chord-height halving from one piece per degree, tested at the quarters.
+ */
 static int
 sample_curve(const struct dm_curve *c, const struct dxf_opts *opt,
     struct ptbuf *b, struct dm_err *e)
 {
-	double *t, x[3], y[3];
-	long nt, i;
-	/* first pieces per span before refining: one per degree */
-	long per = opt->tol > 0 ? c->p : opt->ncurve;
+	struct sample_src f = { c, NULL, 0, 0 };
+	struct sample_opts so = { 3, NULL, opt->tol, 0, 0, 0, SAMPLE_QUARTERS, 0, 0, NULL };
 
+	so.per = opt->tol > 0 ? c->p : opt->ncurve;
+	so.maxdepth = opt->tol > 0 ? DXF_MAXREFINE : 0;
 	/*
 	 * A chord height below 1e-10 of the curve's size asks for points
 	 * past what doubles resolve (a full circle would already need 2e5):
@@ -163,25 +131,10 @@ sample_curve(const struct dm_curve *c, const struct dxf_opts *opt,
 		return dm_errf(e, NULL, 0,
 		    "-e %g is below 1e-10 of the curve's size %g: use a larger tolerance",
 		    opt->tol, curve_size(c));
-	if (span_params(c->U, c->n, c->p, per, *b->budget, &t, &nt, e) < 0)
+	if (span_check(c->U, c->n, c->p, so.per, *b->budget, e) < 0)
 		return -1;
-	curve_point(c, t[0], x);
-	if (pt_push(b, x, e) < 0)
-		goto fail;
-	for (i = 1; i < nt; i++) {
-		curve_point(c, t[i], y);
-		if (opt->tol > 0) {
-			if (refine(c, t[i - 1], x, t[i], y, opt->tol, 0, b, e) < 0)
-				goto fail;
-		} else if (pt_push(b, y, e) < 0)
-			goto fail;
-		memcpy(x, y, sizeof x);
-	}
-	free(t);
-	return 0;
-fail:
-	free(t);
-	return -1;
+	b->e = e;
+	return sample_walk(&f, &so, push_cb, b) != 0 ? -1 : 0;
 }
 
 static int
@@ -253,7 +206,7 @@ spline_flags(const struct dm_curve *c, struct dxf_item *it)
 		for (k = 0; k < 3; k++)
 			u[k] = a[k] - P[k];
 		for (i = 1; i < c->n; i++) {
-			double d = seg_dist(P + 4 * i, P, a);
+			double d = seg_dist3(P + 4 * i, P, a);
 
 			if (d > best) {
 				best = d;
@@ -310,7 +263,7 @@ spline_flags(const struct dm_curve *c, struct dxf_item *it)
 		flags |= 8 | 16;	/* all control points coincide */
 	curve_point(c, curve_tmin(c), ends[0]);
 	curve_point(c, curve_tmax(c), ends[1]);
-	if (ext > 0 && seg_dist(ends[0], ends[1], ends[1]) <= eps)
+	if (ext > 0 && seg_dist3(ends[0], ends[1], ends[1]) <= eps)
 		flags |= 1;
 	it->flags = flags;
 	memcpy(it->normal, nrm, sizeof nrm);
@@ -344,26 +297,13 @@ layer_cmp(const void *a, const void *b)
 	return strcmp(a, b);
 }
 
-static void
-extend(struct dxf_drawing *d, const double *x, int *first)
-{
-	int k;
-
-	for (k = 0; k < 3; k++) {
-		if (*first || x[k] < d->lo[k])
-			d->lo[k] = x[k];
-		if (*first || x[k] > d->hi[k])
-			d->hi[k] = x[k];
-	}
-	*first = 0;
-}
-
 int
 dxf_prepare(const struct dm_doc *doc, const struct dxf_opts *opt,
     struct dxf_drawing *d, struct dm_err *e)
 {
-	long budget = DXF_MAXPOINTS, i, k;
-	int first = 1, j;
+	struct dm_extent ext = { { 0 }, { 0 }, 0 };
+	long budget = DXF_MAXPOINTS, k;
+	int j;
 
 	memset(d, 0, sizeof *d);
 	d->r2000 = opt->spline;
@@ -377,7 +317,7 @@ dxf_prepare(const struct dm_doc *doc, const struct dxf_opts *opt,
 	for (j = 0; j < doc->nobj; j++) {
 		const struct dm_object *ob = &doc->obj[j];
 		struct dxf_item *it = &d->item[j];
-		struct ptbuf b = {NULL, 0, 0, &budget};
+		struct ptbuf b = {NULL, 0, 0, &budget, NULL};
 		const char *file;
 		long line;
 		int rc;
@@ -390,8 +330,7 @@ dxf_prepare(const struct dm_doc *doc, const struct dxf_opts *opt,
 				it->kind = DXF_SPLINE;
 				it->curve = &ob->curve;
 				spline_flags(&ob->curve, it);
-				for (i = 0; i < ob->curve.n; i++)
-					extend(d, ob->curve.P + 4 * i, &first);
+				extent_add(&ext, 3, ob->curve.P, (size_t)ob->curve.n, 4);
 				rc = 0;
 			} else {
 				it->kind = DXF_POLYLINE;
@@ -415,8 +354,11 @@ dxf_prepare(const struct dm_doc *doc, const struct dxf_opts *opt,
 			}
 			return -1;
 		}
-		for (i = 0; i < it->npts; i++)
-			extend(d, it->pts + 3 * i, &first);
+		extent_add(&ext, 3, it->pts, (size_t)it->npts, 3);
+	}
+	if (ext.n > 0) {
+		memcpy(d->lo, ext.lo, sizeof d->lo);
+		memcpy(d->hi, ext.hi, sizeof d->hi);
 	}
 	/* the layer table: "0", then the other names sorted, once each */
 	for (j = 0; j < d->nitem; j++)
