@@ -13,6 +13,7 @@
 #include "invert.h"
 #include "num.h"
 #include "params.h"
+#include "sample.h"
 
 static const char usage_text[] =
     "dmeval [-u] [-d K] [-n N | -n NU,NV] [-t T]... [-f FILE] [-p X,Y,Z]...\n"
@@ -239,16 +240,16 @@ eval_object(struct dm_out *o, const struct dm_object *ob, const struct params *p
 static int
 points_bounded(const struct dm_object *ob)
 {
-	size_t i, n;
+	struct dm_extent x = { { 0 }, { 0 }, 0 };
+	size_t n;
 	const double *P = dm_obj_points(ob, &n);
-	double maxp = 0, maxw = 0;
+	double maxp = 0, maxw;
 	int k;
 
-	for (i = 0; i < n; i++, P += 4) {
-		for (k = 0; k < 3; k++)
-			maxp = fmax(maxp, fabs(P[k]));
-		maxw = fmax(maxw, P[3]);
-	}
+	extent_add(&x, 4, P, n, 4);
+	for (k = 0; k < 3; k++)
+		maxp = fmax(maxp, fmax(fabs(x.lo[k]), fabs(x.hi[k])));
+	maxw = fmax(0, x.hi[3]);
 	return maxw * maxp <= DBL_MAX / 16 && maxw <= DBL_MAX / 16;
 }
 
