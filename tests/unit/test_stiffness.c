@@ -2,18 +2,22 @@
  * test_stiffness.c - K_ij = int alpha N_i'N_j' + beta N_i''N_j'' (+ gamma
  * N_i N_j) against brute-force composite integration, the energies of
  * polynomials reproduced exactly by the spline (Marsden's identity), the
- * null space (constants; linear functions for bending), and the band.
+ * null space (constants; linear functions for bending), and the band;
+ * and the assembly's four-span A2.2 (lane.h) against basis_funs.
  */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
 #include "basis.h"
 #include "dmlimits.h"
+#include "lane.h"
 #include "quadrature.h"
 #include "stiffness.h"
 
 #include "brute.h"
+#include "refbasis.h"
 #include "tap.h"
 
 static double
@@ -43,6 +47,73 @@ escale(int n, int p, const double *K, const double *x)
 		for (j = 0; j < n; j++)
 			s += fabs(kget(n, p, K, i, j) * x[i] * x[j]);
 	return s / 2;
+}
+
+/* Room for the reciprocal gaps of lane_gaps at degree up to DM_MAXDEG. */
+#define NGAPS	(DM_MAXDEG * (DM_MAXDEG + 1) / 2 + 1)
+
+/*
+ * lane_basis (lane.h), the assembly's A2.2 four spans at a time with
+ * lane_gaps' reciprocals for divisions, against basis_funs (basis.c):
+ * every degree d <= p of every p up to DM_MAXDEG, on random knot vectors
+ * of each kind (clamped, unclamped, repeated interior knots, mixed ends),
+ * every non-empty span in the groups stiffness_add makes (a short group's
+ * spare lanes repeat its first span), at the span's ends and its p Gauss
+ * points.  The two round differently (a product by a reciprocal for a
+ * quotient): the values, in [0, 1] and sums of positive terms, agree to
+ * a few units in the last place per degree.
+ */
+static void
+test_lane_basis(void)
+{
+	static const enum kind kinds[] = { CLAMPED, UNCLAMPED, REPEATED, MIXED };
+	double U[REF_MAXKNOTS], gx[DM_MAXDEG + 1], gw[DM_MAXDEG + 1], Nref[DM_MAXDEG + 1];
+	double u[LANES], a, b, diff, worst = 0;
+	lane W[2 * DM_MAXDEG + 2], g[NGAPS], N[DM_MAXDEG + 1];
+	long values = 0, bad = 0;
+	int span[LANES], p, n, kind, s, nl, l, k, d, q, j, groups = 0;
+
+	for (p = 1; p <= DM_MAXDEG; p++)
+		for (kind = 0; kind < 4; kind++) {
+			n = p + 1 + rnd_int(0, 12);
+			make_knots(kinds[kind], n, p, U);
+			gauss_legendre(p, gx, gw);
+			for (s = p; s < n;) {
+				for (nl = 0; nl < LANES && s < n; s++)
+					if (U[s + 1] > U[s])
+						span[nl++] = s;
+				if (nl == 0)
+					break;
+				groups++;
+				for (l = 0; l < LANES; l++)
+					for (k = 0; k < 2 * p + 2; k++)
+						W[k][l] = U[span[l < nl ? l : 0] - p + k];
+				for (d = 0; d <= p; d++) {
+					lane_gaps(d, p, W, g);
+					/* q = -1 and p: the span's ends; else Gauss point q */
+					for (q = -1; q <= p; q++) {
+						for (l = 0; l < LANES; l++) {
+							a = W[p][l];
+							b = W[p + 1][l];
+							u[l] = q < 0 ? a : q == p ? b : a + (b - a) / 2 * (gx[q] + 1);
+						}
+						lane_basis(d, p, W, u, g, N);
+						for (l = 0; l < LANES; l++) {
+							basis_funs(span[l < nl ? l : 0], u[l], d, U, Nref);
+							for (j = 0; j <= d; j++, values++) {
+								diff = fabs(N[j][l] - Nref[j]);
+								if (diff > worst)
+									worst = diff;
+								if (!(diff <= 4 * (d + 1) * DBL_EPSILON))
+									bad++;
+							}
+						}
+					}
+				}
+			}
+		}
+	ok(bad == 0, "lane_basis = basis_funs to 4 (d + 1) ulp: degrees 1..%d, %d groups, "
+	    "%ld values (%ld off, worst %.1e)", DM_MAXDEG, groups, values, bad, worst);
 }
 
 int
@@ -220,5 +291,6 @@ main(void)
 		}
 		ok(good, "degree 1: K = alpha/h tridiag(-1, 2, -1), beta has no effect");
 	}
+	test_lane_basis();
 	return tap_done("test_stiffness");
 }
