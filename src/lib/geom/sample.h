@@ -80,10 +80,13 @@ struct sample_src {
  */
 enum sample_probe { SAMPLE_MID, SAMPLE_QUARTERS };
 
-/* A model point p into the caller's coordinates x (dim of them). */
+/*
+ * The caller's callbacks; both get the ctx given to sample_walk.  map:
+ * a model point p into the caller's coordinates x (dim of them).  emit:
+ * the next point x, at parameter t; non-zero stops the walk, which
+ * returns that value.
+ */
 typedef void sample_map(void *ctx, const double p[3], double *x);
-
-/* The next point: non-zero stops the walk, which returns that value. */
 typedef int sample_emit(void *ctx, double t, const double *x);
 
 struct sample_opts {

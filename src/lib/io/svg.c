@@ -1,14 +1,14 @@
 /*
- * svg.c - the SVG writer of dmsvg(1): view transform, adaptive sampling
- * and the picture's layers.  The view transform is described in svg.h and
- * in dmsvg(1); every number in the picture is a pixel coordinate written
- * with two decimals by put_px, so the output is the same byte for byte.
+ * svg.c - the SVG writer of dmsvg(1): view transform, the settings of
+ * its adaptive sampling (geom/sample.c) and the picture's layers.  The
+ * view transform is described in svg.h and in dmsvg(1); every number in
+ * the picture is a pixel coordinate written with two decimals by put_px,
+ * so the output is the same byte for byte.
  */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "basis.h"
 #include "curve.h"
 #include "dmlimits.h"
 #include "invert.h"
