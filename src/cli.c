@@ -1,14 +1,15 @@
 /*
  * cli.c - what the tools' main()s share: their diagnostics, their exits,
- * the parsing of option arguments and the read-transform-write run.  The
- * tools' layer, above the library: only here and in the tools may a
- * function print or exit.
+ * the options they all have, the parsing of option arguments, and the
+ * writing and read-transform-write runs.  The tools' layer, above the
+ * library: only here and in the tools may a function print or exit.
  */
 #include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "format.h"
@@ -50,6 +51,15 @@ cli_fail(const struct dm_err *e)
 }
 
 void
+cli_nomem(void)
+{
+	struct dm_err e;
+
+	dm_errc(&e, DM_ENOMEM, NULL, 0, "out of memory");
+	cli_fail(&e);
+}
+
+void
 cli_usage(const char *usage, const char *fmt, ...)
 {
 	va_list ap;
@@ -66,10 +76,51 @@ cli_usage(const char *usage, const char *fmt, ...)
 }
 
 void
+cli_badarg(const char *usage, int opt, const char *arg, const char *what, ...)
+{
+	va_list ap;
+
+	fprintf(stderr, "%s: -%c %s: not ", prog, opt, arg);
+	va_start(ap, what);
+	vfprintf(stderr, what, ap);
+	va_end(ap);
+	fprintf(stderr, "\nusage: %s\n", usage);
+	exit(EXIT_USAGE);
+}
+
+void
 cli_help(const char *usage)
 {
 	printf("usage: %s\n", usage);
 	exit(fflush(stdout) == 0 ? 0 : EXIT_BADINPUT);
+}
+
+int
+cli_getopt(int argc, char *argv[], const char *optstring, const char *usage,
+    struct cli_io *io)
+{
+	int ch;
+
+	while ((ch = getopt(argc, argv, optstring)) != -1) {
+		switch (ch) {
+		case 'o':
+			io->out = optarg;
+			break;
+		case 'h':
+			cli_help(usage);
+			break;
+		case '?':
+			cli_usage(usage, NULL);
+			break;
+		default:
+			return ch;
+		}
+	}
+	if (argc - optind > 1)
+		cli_usage(usage, "one input file at most");
+	if (argc - optind == 1)
+		io->in = argv[optind];
+	return -1;
 }
 
 int
@@ -81,12 +132,24 @@ cli_double(const char *s, double *x)
 int
 cli_int(const char *s, long min, long max, long *v)
 {
-	char *end;
+	return cli_ints(s, '\0', 1, min, max, v);
+}
 
-	errno = 0;
-	*v = strtol(s, &end, 10);
-	if (end == s || *end != '\0' || errno == ERANGE || *v < min || *v > max)
-		return -1;
+int
+cli_ints(const char *s, int sep, int n, long min, long max, long *v)
+{
+	char *end;
+	int i;
+
+	for (i = 0; i < n; i++) {
+		errno = 0;
+		v[i] = strtol(s, &end, 10);
+		if (end == s || errno == ERANGE || v[i] < min || v[i] > max)
+			return -1;
+		if (*end != (i == n - 1 ? '\0' : sep))
+			return -1;
+		s = end + 1;
+	}
 	return 0;
 }
 
@@ -110,20 +173,38 @@ cli_doubles(const char *s, int n, double *x)
 }
 
 int
+cli_write(const char *path, cli_writer *fn, const void *what, struct dm_err *e)
+{
+	struct dm_out o;
+
+	if (out_open(&o, path, e) < 0)
+		return -1;
+	if (fn(&o, what, e) < 0) {
+		out_close(&o, 0, NULL);
+		return -1;
+	}
+	return out_close(&o, 1, e);
+}
+
+int
+cli_write_doc(struct dm_out *o, const void *doc, struct dm_err *e)
+{
+	(void)e;
+	dm_write_doc(o, doc);
+	return 0;
+}
+
+int
 cli_run(const char *in, const char *out, dm_transform *fn, const void *opts,
     struct dm_err *e)
 {
 	struct dm_doc doc, res;
-	struct dm_out o;
 	int rc = -1;
 
 	if (dm_read_path(in, &doc, e) < 0)
 		return -1;
 	if (fn(&doc, opts, &res, e) == 0) {
-		if (out_open(&o, out, e) == 0) {
-			dm_write_doc(&o, &res);
-			rc = out_close(&o, 1, e);
-		}
+		rc = cli_write(out, cli_write_doc, &res, e);
 		dm_doc_free(&res);
 	}
 	dm_doc_free(&doc);

@@ -1,14 +1,16 @@
 /*
  * cli.h - what the tools' main()s share: diagnostics in the form dm(5)
- * prescribes ("PROG: FILE:LINE: message"), exit statuses, and the parsing
- * of option arguments.  Only tool code calls these; the library proper
- * never prints or exits.
+ * prescribes ("PROG: FILE:LINE: message"), exit statuses, the options
+ * every tool has ([-o OUT] [FILE], -h), the parsing of option arguments,
+ * and the read-transform-write run.  Only tool code calls these; the
+ * library proper never prints or exits.
  */
 #ifndef DM_CLI_H
 #define DM_CLI_H
 
 #include "doc.h"
 #include "err.h"
+#include "out.h"
 
 enum { EXIT_BADINPUT = 1, EXIT_USAGE = 2 };
 
@@ -20,6 +22,16 @@ const char *cli_progname(void);
 void cli_report(const struct dm_err *e);
 /* Report e and exit 1. */
 void cli_fail(const struct dm_err *e);
+/* "PROG: out of memory" and exit 1: cli_fail with a DM_ENOMEM error. */
+void cli_nomem(void);
+
+/*
+ * A tool's usage text is its man page's SYNOPSIS as mandoc renders it,
+ * without the section's indent: "dmx [-a A] ...", and any continuation
+ * line indented to stand under the first option after "usage: "
+ * (tests/usage.bats holds the two to each other).
+ */
+
 /* "PROG: msg" on stderr, then "usage: ..." and exit 2. */
 void cli_usage(const char *usage, const char *fmt, ...)
 #if defined(__GNUC__)
@@ -27,32 +39,65 @@ void cli_usage(const char *usage, const char *fmt, ...)
 #endif
 	;
 
+/*
+ * The one form of a bad option argument: "PROG: -X ARG: not WHAT", WHAT
+ * saying what the argument must be ("a number >= 0"), then the usage, and
+ * exit 2.
+ */
+void cli_badarg(const char *usage, int opt, const char *arg, const char *what, ...)
+#if defined(__GNUC__)
+	__attribute__((format(printf, 4, 5)))
+#endif
+	;
+
 /* -h: "usage: ..." on standard output, exit 0. */
 void cli_help(const char *usage);
 
+/* What every tool reads and writes besides its own options. */
+struct cli_io {
+	const char *in;		/* FILE; NULL for standard input */
+	const char *out;	/* -o OUT; NULL for standard output */
+};
+
+/*
+ * getopt(3) for a tool whose SYNOPSIS ends "[-o OUT] [FILE]" and which
+ * has -h; optstring names every option, "ho:" too.  Returns the tool's
+ * own next option, or -1 after the last, when at most one operand is
+ * left (then in io->in).  -o OUT goes to io->out, -h prints the usage
+ * and exits 0; an unknown option, a missing argument and a second FILE
+ * are usage errors (exit 2).  The caller zeroes io before the first call.
+ */
+int cli_getopt(int argc, char *argv[], const char *optstring, const char *usage,
+    struct cli_io *io);
+
 /*
  * Option arguments, read with the format's number syntax.  Each returns 0,
- * or -1 when s is not of the form (the caller calls cli_usage).
+ * or -1 when s is not of the form (the caller calls cli_badarg); on -1 the
+ * outputs may have been written.
  */
 int cli_double(const char *s, double *x);
-int cli_int(const char *s, long min, long max, long *v);
 /* Exactly n numbers separated by commas: "1,2,3". */
 int cli_doubles(const char *s, int n, double *x);
+/* A decimal whole number from min to max (strtol(3)'s syntax). */
+int cli_int(const char *s, long min, long max, long *v);
+/* Exactly n of them separated by sep: "3,4" (sep ','), "640x480" ('x'). */
+int cli_ints(const char *s, int sep, int n, long min, long max, long *v);
 
 /*
- * What a filter tool does: read the dm(5) stream in (NULL or "-": standard
- * input), transform it with fn and its options, write the result to out
- * (NULL or "-": standard output, else replaced atomically), or nothing on
- * an error.  0, or -1 with e filled.
+ * Write through fn what it is given to path (NULL or "-": standard output,
+ * else replaced atomically): 0, or -1 with e filled when fn fails (it
+ * returns -1 with e filled) or the output cannot be written; then nothing
+ * reaches path.
  */
-int cli_run(const char *in, const char *out, dm_transform *fn, const void *opts,
-    struct dm_err *e);
+typedef int cli_writer(struct dm_out *o, const void *what, struct dm_err *e);
+int cli_write(const char *path, cli_writer *fn, const void *what, struct dm_err *e);
+/* A cli_writer: the struct dm_doc what as a dm(5) stream. */
+cli_writer cli_write_doc;
 
 /*
  * What a filter tool does: read the dm(5) stream in (NULL or "-": standard
  * input), transform it with fn and its options, write the result to out
- * (NULL or "-": standard output, else replaced atomically), or nothing on
- * an error.  0, or -1 with e filled.
+ * (as cli_write), or nothing on an error.  0, or -1 with e filled.
  */
 int cli_run(const char *in, const char *out, dm_transform *fn, const void *opts,
     struct dm_err *e);
