@@ -14,14 +14,103 @@
 #include "solve.h"
 #include "stiffness.h"
 
-static const char usage_text[] =
-    "dmsolve [-a ALPHA] [-b BETA] [-c FILE]... [-k A] [-x] [-r [-g G]] [-v]\n"
-    "               [-W K=W]... [-o FILE] [FILE]";
+static const char usage[] =
+    "dmsolve [-a ALPHA] [-b BETA] [-c FILE] [-k A] [-x] [-r [-g G]] [-v]\n"
+    "               [-W K=W] [-o OUT] [FILE]";
+
+#define MAXCON 1000000000L	/* the largest constraint number of -W */
+
+struct opts {
+	struct solve_opts so;	/* -a -b -g -k -r -x -W, and -v's energies */
+	const char **cfile;	/* -c FILE, in order */
+	int nc;
+	long *wk;		/* -W K=W: so.wk and so.wv */
+	double *wv;
+	int verbose;		/* -v */
+	struct cli_io io;
+};
+
+/* The -c files as read: their records apply to every curve. */
+struct cfiles {
+	struct dm_doc *doc;
+	int n;
+	size_t nrec;		/* the records of them all */
+};
+
+/* -W K=W: the constraint number K from 1, its weight W > 0. */
+static int
+parse_weight(const char *s, long *k, double *w)
+{
+	char *end;
+
+	*k = strtol(s, &end, 10);
+	if (end == s || *end != '=' || *k < 1 || *k > MAXCON)
+		return -1;
+	return cli_double(end + 1, w) < 0 || !(*w > 0) ? -1 : 0;
+}
 
 static void
-usage(const char *fmt, const char *arg)
+parse(int argc, char *argv[], struct opts *op)
 {
-	cli_usage(usage_text, fmt, arg);
+	struct solve_opts *so = &op->so;
+	int ch, gflag = 0;
+
+	memset(op, 0, sizeof *op);
+	so->alpha = DM_ALPHA;
+	so->beta = DM_BETA;
+	/* at most one -c or -W per argument */
+	op->cfile = calloc((size_t)argc, sizeof *op->cfile);
+	op->wk = calloc((size_t)argc, sizeof *op->wk);
+	op->wv = calloc((size_t)argc, sizeof *op->wv);
+	if (!op->cfile || !op->wk || !op->wv)
+		cli_nomem();
+	while ((ch = cli_getopt(argc, argv, "a:b:c:g:hk:o:rvxW:", usage, &op->io)) != -1) {
+		switch (ch) {
+		case 'a':
+			if (cli_double(optarg, &so->alpha) < 0 || so->alpha < 0)
+				cli_badarg(usage, ch, optarg, "a number >= 0");
+			so->alpha_set = 1;
+			break;
+		case 'b':
+			if (cli_double(optarg, &so->beta) < 0 || so->beta < 0)
+				cli_badarg(usage, ch, optarg, "a number >= 0");
+			so->beta_set = 1;
+			break;
+		case 'c':
+			op->cfile[op->nc++] = optarg;
+			break;
+		case 'g':
+			if (cli_double(optarg, &so->gamma) < 0 || so->gamma < 0)
+				cli_badarg(usage, ch, optarg, "a number >= 0");
+			gflag = 1;
+			break;
+		case 'k':
+			if (cli_double(optarg, &so->penalty) < 0 || !(so->penalty > 0))
+				cli_badarg(usage, ch, optarg, "a number > 0");
+			break;
+		case 'r':
+			so->rest = 1;
+			break;
+		case 'v':
+			op->verbose = so->energies = 1;
+			break;
+		case 'x':
+			so->exact = 1;
+			break;
+		case 'W':
+			if (parse_weight(optarg, &op->wk[so->nw], &op->wv[so->nw]) < 0)
+				cli_badarg(usage, ch, optarg,
+				    "K=W, a constraint number K >= 1 and a weight W > 0");
+			so->nw++;
+			break;
+		}
+	}
+	if (gflag && !so->rest)
+		cli_usage(usage, "-g needs rest mode (-r)");
+	if (so->alpha == 0 && so->beta == 0)
+		cli_usage(usage, "-a and -b are both 0: there is no energy to minimise");
+	so->wk = op->wk;
+	so->wv = op->wv;
 }
 
 /* Wall-clock and processor seconds, for DM_TIMING. */
@@ -35,22 +124,19 @@ now(double t[2])
 	t[1] = (double)clock() / CLOCKS_PER_SEC;
 }
 
-/* A constraint as the record that states it at its parameter (dm(5)). */
+/* DM_TIMING=1: the seconds of reading, solving and writing, and the peak memory. */
 static void
-write_applied(struct dm_out *out, const struct solve_con *q, int rational)
+timing(double t[4][2])
 {
-	struct dm_record r;
+	const char *env = getenv("DM_TIMING");
+	struct rusage ru;
 
-	memset(&r, 0, sizeof r);
-	r.kind = q->order == 0 ? DM_REC_POINT : DM_REC_DERIV;
-	r.order = q->order;
-	r.t = q->t;
-	memcpy(r.x, q->x, sizeof r.x);
-	if (rational && q->order == 0) {
-		r.has_w = 1;
-		r.w = q->w;
-	}
-	dm_write_record(out, &r);
+	if (env == NULL || strcmp(env, "1") != 0)
+		return;
+	getrusage(RUSAGE_SELF, &ru);
+	fprintf(stderr, "dmsolve: timing: read %.3f s (cpu %.3f), solve %.3f s (cpu %.3f), write %.3f s (cpu %.3f), peak memory %ld KiB\n",
+	    t[1][0] - t[0][0], t[1][1] - t[0][1], t[2][0] - t[1][0], t[2][1] - t[1][1],
+	    t[3][0] - t[2][0], t[3][1] - t[2][1], (long)ru.ru_maxrss);
 }
 
 static void
@@ -82,199 +168,136 @@ verbose(const struct dm_curve *c, const struct solve_report *r, int exact)
 	}
 }
 
+/* The -c files, each of records only, read before the input. */
+static int
+read_cfiles(const struct opts *op, struct cfiles *cf, struct dm_err *e)
+{
+	int i;
+
+	cf->n = 0;
+	cf->nrec = 0;
+	if ((cf->doc = calloc((size_t)op->nc + 1, sizeof *cf->doc)) == NULL)
+		cli_nomem();
+	for (i = 0; i < op->nc; i++) {
+		struct dm_doc *d = &cf->doc[i];
+
+		if (dm_read_path(op->cfile[i], d, e) < 0)
+			return -1;
+		cf->n++;
+		if (d->nobj > 0)
+			return dm_errf(e, d->file, d->obj[0].head.line,
+			    "a -c file holds constraint and force records only, not curves or surfaces");
+		cf->nrec += (size_t)d->nloose;
+	}
+	return 0;
+}
+
+/* A constraint as the record that states it at its parameter (dm(5)). */
+static struct dm_record
+applied(const struct solve_con *q, int rational)
+{
+	struct dm_record r;
+
+	memset(&r, 0, sizeof r);
+	r.kind = q->order == 0 ? DM_REC_POINT : DM_REC_DERIV;
+	r.order = q->order;
+	r.t = q->t;
+	memcpy(r.x, q->x, sizeof r.x);
+	if (rational && q->order == 0) {
+		r.has_w = 1;
+		r.w = q->w;
+	}
+	return r;
+}
+
+/*
+ * Solve curve o under its own records and then those of the -c files;
+ * its records become the constraints as applied and the forces, as the
+ * output states them.
+ */
+static int
+solve_object(struct dm_object *o, const struct cfiles *cf, const struct opts *op,
+    struct dm_err *e)
+{
+	const struct dm_record **list;
+	struct dm_record *rec;
+	struct solve_report r;
+	size_t nr = 0;
+	int i, k, rc = 0;
+
+	if ((list = malloc((cf->nrec + (size_t)o->nrec + 1) * sizeof *list)) == NULL)
+		cli_nomem();
+	for (k = 0; k < o->nrec; k++)
+		list[nr++] = &o->rec[k];
+	for (i = 0; i < cf->n && rc == 0; i++)
+		for (k = 0; k < cf->doc[i].nloose && rc == 0; k++) {
+			if ((rc = dm_record_check(&cf->doc[i].loose[k], &o->curve, e)) == 0)
+				list[nr++] = &cf->doc[i].loose[k];
+		}
+	if (rc == 0)
+		rc = solve_curve(&o->curve, o->stiff, list, (int)nr, &op->so, &r, e);
+	free(list);
+	if (rc < 0)
+		return -1;
+	if (op->verbose)
+		verbose(&o->curve, &r, op->so.exact);
+	if ((rec = calloc((size_t)r.ncon + (size_t)r.nforce + 1, sizeof *rec)) == NULL)
+		cli_nomem();
+	for (k = 0; k < r.ncon; k++)
+		rec[k] = applied(&r.con[k], o->curve.rational);
+	for (k = 0; k < r.nforce; k++)
+		rec[r.ncon + k] = *r.force[k];
+	free(o->rec);
+	o->rec = rec;
+	o->nrec = r.ncon + r.nforce;
+	solve_report_free(&r);
+	return 0;
+}
+
+/* Each curve solved in turn; a surface passes through as it is. */
+static int
+solve_doc(struct dm_doc *doc, const struct cfiles *cf, const struct opts *op,
+    struct dm_err *e)
+{
+	int i;
+
+	if (dm_doc_placed(doc, e) < 0)
+		return -1;
+	for (i = 0; i < doc->nobj; i++)
+		if (doc->obj[i].kind == DM_OBJ_CURVE && solve_object(&doc->obj[i], cf, op, e) < 0)
+			return -1;
+	return 0;
+}
+
 int
 main(int argc, char *argv[])
 {
-	struct solve_opts so;
-	struct dm_doc doc, *cdoc = NULL;
+	struct opts op;
+	struct cfiles cf;
+	struct dm_doc doc;
 	struct dm_err e;
-	struct dm_out out;
-	struct solve_report *rep;
-	const struct dm_record **list;
-	const char *outpath = NULL, *in;
-	const char **cfile;
-	long *wk;
-	double *wv, t0[2], t1[2], t2[2], t3[2];
-	int ch, nc = 0, i, k, j, v = 0, gflag = 0, timing;
-	size_t nl;
+	double t[4][2];
+	int i;
 
 	cli_init("dmsolve");
-	memset(&so, 0, sizeof so);
-	so.alpha = DM_ALPHA;
-	so.beta = DM_BETA;
-	cfile = calloc((size_t)argc, sizeof *cfile);
-	wk = calloc((size_t)argc, sizeof *wk);
-	wv = calloc((size_t)argc, sizeof *wv);
-	if (!cfile || !wk || !wv) {
-		fprintf(stderr, "dmsolve: out of memory\n");
-		return 1;
-	}
-	while ((ch = getopt(argc, argv, "a:b:c:g:hk:o:rvxW:")) != -1) {
-		switch (ch) {
-		case 'a':
-			if (cli_double(optarg, &so.alpha) < 0 || so.alpha < 0)
-				usage("bad -a: %s (a number >= 0)", optarg);
-			so.alpha_set = 1;
-			break;
-		case 'b':
-			if (cli_double(optarg, &so.beta) < 0 || so.beta < 0)
-				usage("bad -b: %s (a number >= 0)", optarg);
-			so.beta_set = 1;
-			break;
-		case 'c':
-			cfile[nc++] = optarg;
-			break;
-		case 'g':
-			if (cli_double(optarg, &so.gamma) < 0 || so.gamma < 0)
-				usage("bad -g: %s (a number >= 0)", optarg);
-			gflag = 1;
-			break;
-		case 'k':
-			if (cli_double(optarg, &so.penalty) < 0 || !(so.penalty > 0))
-				usage("bad -k: %s (a number > 0)", optarg);
-			break;
-		case 'o':
-			outpath = optarg;
-			break;
-		case 'r':
-			so.rest = 1;
-			break;
-		case 'v':
-			v = so.energies = 1;
-			break;
-		case 'x':
-			so.exact = 1;
-			break;
-		case 'W': {
-			char *eq = strchr(optarg, '=');
-
-			if (eq == NULL)
-				usage("bad -W: %s (K=W)", optarg);
-			*eq = '\0';
-			if (cli_int(optarg, 1, 1000000000L, &wk[so.nw]) < 0 ||
-			    cli_double(eq + 1, &wv[so.nw]) < 0 || !(wv[so.nw] > 0)) {
-				*eq = '=';
-				usage("bad -W: %s (K=W, K >= 1, W > 0)", optarg);
-			}
-			so.nw++;
-			break;
-		}
-		case 'h':
-			cli_help(usage_text);
-			break;
-		default:
-			usage(NULL, NULL);
-		}
-	}
-	argc -= optind;
-	argv += optind;
-	if (argc > 1)
-		usage("too many files", NULL);
-	if (gflag && !so.rest)
-		usage("-g needs rest mode (-r)", NULL);
-	if (so.alpha == 0 && so.beta == 0)
-		usage("-a and -b are both 0: there is no energy to minimise", NULL);
-	so.wk = wk;
-	so.wv = wv;
-	in = argc == 1 ? argv[0] : "-";
-	timing = getenv("DM_TIMING") != NULL && strcmp(getenv("DM_TIMING"), "1") == 0;
-
-	now(t0);
-	cdoc = calloc((size_t)nc + 1, sizeof *cdoc);
-	if (cdoc == NULL) {
-		fprintf(stderr, "dmsolve: out of memory\n");
-		return 1;
-	}
-	nl = 0;
-	for (i = 0; i < nc; i++) {
-		if (dm_read_path(cfile[i], &cdoc[i], &e) < 0)
-			cli_fail(&e);
-		if (cdoc[i].nobj > 0) {
-			const struct dm_object *o = &cdoc[i].obj[0];
-
-			dm_errf(&e, cdoc[i].file, o->head.line,
-			    "a -c file holds constraint and force records only, not curves or surfaces");
-			cli_fail(&e);
-		}
-		nl += (size_t)cdoc[i].nloose;
-	}
-	if (dm_read_path(in, &doc, &e) < 0)
+	parse(argc, argv, &op);
+	now(t[0]);
+	if (read_cfiles(&op, &cf, &e) < 0 || dm_read_path(op.io.in, &doc, &e) < 0)
 		cli_fail(&e);
-	now(t1);
-
-	if (dm_doc_placed(&doc, &e) < 0)
+	now(t[1]);
+	if (solve_doc(&doc, &cf, &op, &e) < 0)
 		cli_fail(&e);
-	/* Each curve gets its own records, then those of the -c files. */
-	rep = calloc((size_t)doc.nobj + 1, sizeof *rep);
-	if (rep == NULL) {
-		fprintf(stderr, "dmsolve: out of memory\n");
-		return 1;
-	}
-	for (i = 0; i < doc.nobj; i++) {
-		struct dm_object *o = &doc.obj[i];
-		size_t nr = 0;
-
-		if (o->kind != DM_OBJ_CURVE)
-			continue;	/* a surface passes through as it is */
-		list = malloc((nl + (size_t)o->nrec + 1) * sizeof *list);
-		if (list == NULL) {
-			fprintf(stderr, "dmsolve: out of memory\n");
-			return 1;
-		}
-		for (k = 0; k < o->nrec; k++)
-			list[nr++] = &o->rec[k];
-		for (j = 0; j < nc; j++)
-			for (k = 0; k < cdoc[j].nloose; k++) {
-				if (dm_record_check(&cdoc[j].loose[k], &o->curve, &e) < 0)
-					cli_fail(&e);
-				list[nr++] = &cdoc[j].loose[k];
-			}
-		if (solve_curve(&o->curve, o->stiff, list, (int)nr, &so, &rep[i], &e) < 0)
-			cli_fail(&e);
-		if (v)
-			verbose(&o->curve, &rep[i], so.exact);
-		free(list);
-	}
-	now(t2);
-
-	if (out_open(&out, outpath, &e) < 0)
+	now(t[2]);
+	if (cli_write(op.io.out, cli_write_doc, &doc, &e) < 0)
 		cli_fail(&e);
-	dm_write_header(&out);
-	for (i = 0; i < doc.nobj; i++) {
-		struct dm_object *o = &doc.obj[i];
-
-		if (o->kind != DM_OBJ_CURVE) {
-			dm_write_surface(&out, &o->surface);
-			continue;
-		}
-		dm_write_curve(&out, &o->curve);
-		if (o->stiff != NULL)
-			dm_write_stiffness(&out, o->stiff);
-		for (k = 0; k < rep[i].ncon; k++)
-			write_applied(&out, &rep[i].con[k], o->curve.rational);
-		for (k = 0; k < rep[i].nforce; k++)
-			dm_write_record(&out, rep[i].force[k]);
-	}
-	if (out_close(&out, 1, &e) < 0)
-		cli_fail(&e);
-	now(t3);
-	if (timing) {
-		struct rusage ru;
-
-		getrusage(RUSAGE_SELF, &ru);
-		fprintf(stderr, "dmsolve: timing: read %.3f s (cpu %.3f), solve %.3f s (cpu %.3f), write %.3f s (cpu %.3f), peak memory %ld KiB\n",
-		    t1[0] - t0[0], t1[1] - t0[1], t2[0] - t1[0], t2[1] - t1[1],
-		    t3[0] - t2[0], t3[1] - t2[1], (long)ru.ru_maxrss);
-	}
-	for (i = 0; i < doc.nobj; i++)
-		solve_report_free(&rep[i]);
-	free(rep);
-	for (i = 0; i < nc; i++)
-		dm_doc_free(&cdoc[i]);
-	free(cdoc);
+	now(t[3]);
+	timing(t);
+	for (i = 0; i < cf.n; i++)
+		dm_doc_free(&cf.doc[i]);
+	free(cf.doc);
 	dm_doc_free(&doc);
-	free(cfile);
-	free(wk);
-	free(wv);
+	free(op.cfile);
+	free(op.wk);
+	free(op.wv);
 	return 0;
 }
