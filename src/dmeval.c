@@ -14,9 +14,9 @@
 #include "num.h"
 #include "params.h"
 
-static const char usage_text[] =
-    "dmeval [-u] [-d K] [-n N | -n NU,NV] [-t T]... [-f FILE] [-p X,Y,Z]...\n"
-    "              [-o FILE] [FILE]";
+static const char usage[] =
+    "dmeval [-u] [-d K] [-n N | -n NU,NV] [-t T] [-f FILE] [-p X,Y,Z] [-o OUT]\n"
+    "              [FILE]";
 
 #define MAXPARAM 1000000000L	/* most parameters per direction of -n */
 #define MAXOPT 4096		/* most -t and -p options */
@@ -34,13 +34,9 @@ struct params {
 	int np;
 	int d;			/* -d */
 	int u;			/* -u */
+	struct cli_io io;
+	const struct dm_doc *doc;	/* what is evaluated */
 };
-
-static void
-usage(const char *fmt, const char *arg)
-{
-	cli_usage(usage_text, fmt, arg);
-}
 
 static double
 lerp_param(double a, double b, long i, long n)
@@ -278,103 +274,103 @@ check_finite(const struct dm_doc *doc, const struct params *pa, struct dm_err *e
 	return 0;
 }
 
+/* -n N or -n NU,NV: N for curves, N x N or NU x NV for surfaces. */
 static void
 parse_n(struct params *pa, const char *arg)
 {
-	const char *comma = strchr(arg, ',');
-	char a[32];
+	long n[2];
 
-	if (comma == NULL) {
-		if (cli_int(arg, 1, MAXPARAM, &pa->n) < 0)
-			usage("-n %s: not a count from 1 to 1000000000", arg);
-		pa->nu = pa->nv = pa->n;
+	if (cli_ints(arg, ',', 1, 1, MAXPARAM, n) == 0) {
+		pa->n = pa->nu = pa->nv = n[0];
 		return;
 	}
-	if ((size_t)(comma - arg) >= sizeof a)
-		usage("-n %s: not NU,NV", arg);
-	memcpy(a, arg, (size_t)(comma - arg));
-	a[comma - arg] = '\0';
-	if (cli_int(a, 1, MAXPARAM, &pa->nu) < 0 || cli_int(comma + 1, 1, MAXPARAM, &pa->nv) < 0)
-		usage("-n %s: not NU,NV counts from 1 to 1000000000", arg);
-	if (pa->nu * pa->nv > MAXPARAM)
-		usage("-n %s: grid above 1000000000 points", arg);
-	pa->n = pa->nu;
+	if (cli_ints(arg, ',', 2, 1, MAXPARAM, n) < 0)
+		cli_badarg(usage, 'n', arg, "N or NU,NV, whole numbers from 1 to %ld",
+		    MAXPARAM);
+	if (n[0] * n[1] > MAXPARAM)
+		cli_badarg(usage, 'n', arg, "a grid of at most %ld points", MAXPARAM);
+	pa->n = pa->nu = n[0];
+	pa->nv = n[1];
+}
+
+static void
+parse(int argc, char *argv[], struct params *pa)
+{
+	long d;
+	int ch;
+
+	while ((ch = cli_getopt(argc, argv, "d:f:hn:o:p:t:u", usage, &pa->io)) != -1) {
+		switch (ch) {
+		case 'd':
+			if (cli_int(optarg, 0, DM_MAXDEG, &d) < 0)
+				cli_badarg(usage, ch, optarg, "an order from 0 to %d", DM_MAXDEG);
+			pa->d = (int)d;
+			break;
+		case 'f':
+			pa->file = optarg;
+			break;
+		case 'n':
+			parse_n(pa, optarg);
+			break;
+		case 'p':
+			if (pa->np == MAXOPT)
+				cli_usage(usage, "too many -p options");
+			if (cli_doubles(optarg, 3, pa->proj[pa->np]) < 0)
+				cli_badarg(usage, ch, optarg, "X,Y,Z");
+			pa->np++;
+			break;
+		case 't':
+			if (pa->nt == MAXOPT)
+				cli_usage(usage, "too many -t options");
+			if (cli_doubles(optarg, 1, pa->t[pa->nt]) < 0 &&
+			    cli_doubles(optarg, 2, pa->t[pa->nt]) < 0)
+				cli_badarg(usage, ch, optarg, "T or U,V");
+			pa->tspec[pa->nt++] = optarg;
+			break;
+		case 'u':
+			pa->u = 1;
+			break;
+		}
+	}
+	if (pa->np > 0 && (pa->nt > 0 || pa->file))
+		cli_usage(usage, "-p does not combine with -t or -f");
+}
+
+/* The blocks of every object, two blank lines apart (gnuplot's index). */
+static int
+write_eval(struct dm_out *o, const void *what, struct dm_err *e)
+{
+	const struct params *pa = what;
+	const struct dm_doc *doc = pa->doc;
+	int i;
+
+	(void)e;
+	for (i = 0; i < doc->nobj; i++) {
+		if (i)
+			out_str(o, "\n\n");
+		eval_object(o, &doc->obj[i], pa);
+	}
+	return 0;
 }
 
 int
-main(int argc, char **argv)
+main(int argc, char *argv[])
 {
 	static struct params pa;	/* 200 KiB of -t and -p: off the stack */
 	struct dm_doc doc;
 	struct dm_err e;
-	struct dm_out o;
-	const char *outpath = NULL;
-	long d;
-	int ch, i;
+	int i;
 
 	cli_init("dmeval");
 	memset(&pa, 0, sizeof pa);	/* main may run again (the fuzz driver) */
 	pa.n = 101;
 	pa.nu = pa.nv = 101;
-	while ((ch = getopt(argc, argv, "d:f:hn:o:p:t:u")) != -1) {
-		switch (ch) {
-		case 'd':
-			if (cli_int(optarg, 0, DM_MAXDEG, &d) < 0)
-				usage("-d %s: not an order from 0 to 24", optarg);
-			pa.d = (int)d;
-			break;
-		case 'f':
-			pa.file = optarg;
-			break;
-		case 'n':
-			parse_n(&pa, optarg);
-			break;
-		case 'o':
-			outpath = optarg;
-			break;
-		case 'p':
-			if (pa.np == MAXOPT)
-				usage("too many -p options", NULL);
-			if (cli_doubles(optarg, 3, pa.proj[pa.np]) < 0)
-				usage("-p %s: not X,Y,Z", optarg);
-			pa.np++;
-			break;
-		case 't':
-			if (pa.nt == MAXOPT)
-				usage("too many -t options", NULL);
-			if (cli_doubles(optarg, 1, pa.t[pa.nt]) < 0 &&
-			    cli_doubles(optarg, 2, pa.t[pa.nt]) < 0)
-				usage("-t %s: not T or U,V", optarg);
-			pa.tspec[pa.nt++] = optarg;
-			break;
-		case 'u':
-			pa.u = 1;
-			break;
-		case 'h':
-			cli_help(usage_text);
-			break;
-		default:
-			cli_usage(usage_text, NULL);
-		}
-	}
-	argc -= optind;
-	argv += optind;
-	if (argc > 1)
-		usage("more than one input file", NULL);
-	if (pa.np > 0 && (pa.nt > 0 || pa.file))
-		usage("-p does not combine with -t or -f", NULL);
-
-	if (dm_read_path(argc ? argv[0] : "-", &doc, &e) < 0 ||
+	parse(argc, argv, &pa);
+	pa.doc = &doc;
+	if (dm_read_path(pa.io.in, &doc, &e) < 0 ||
 	    check_params(&pa, &doc, &e) < 0 ||
 	    check_finite(&doc, &pa, &e) < 0 ||
-	    out_open(&o, outpath, &e) < 0)
-		cli_fail(&e);
-	for (i = 0; i < doc.nobj; i++) {
-		if (i)
-			out_str(&o, "\n\n");
-		eval_object(&o, &doc.obj[i], &pa);
-	}
-	if (out_close(&o, 1, &e) < 0)
+	    cli_write(pa.io.out, write_eval, &pa, &e) < 0)
 		cli_fail(&e);
 	dm_doc_free(&doc);
 	for (i = 1; i <= 2; i++) {
