@@ -1,0 +1,100 @@
+#!/usr/bin/env bats
+# Every tool's usage is its man page's SYNOPSIS, word for word and line
+# for line: -h prints it on standard output, a usage error on standard
+# error after the one line that says what is wrong.  Both are compared
+# here with the SYNOPSIS as mandoc renders it, so that the two cannot
+# drift apart.  A bad option argument is said in one form for every tool:
+# "PROG: -X ARG: not WHAT".
+
+bats_require_minimum_version 1.5.0
+
+load bats-helpers
+
+TOOLS="dmdxf dmeval dmextrude dmrevolve dmsolve dmstiff dmsvg"
+
+setup() {
+	: "${BIN:=$BATS_TEST_DIRNAME/../bin}"
+	MAN=$BATS_TEST_DIRNAME/../man
+}
+
+# synopsis TOOL: the SYNOPSIS of man/TOOL.1 as the tool prints it, the
+# section's indent of 5 replaced by "usage: " on the first line, and the
+# continuation lines moved along by as much.  Overstrikes (bold,
+# underline) are taken out.
+synopsis() {
+	mandoc -T ascii -O width=78 "$MAN/$1.1" | sed "s/.$(printf '\b')//g" |
+	    awk '/^SYNOPSIS$/ { p = 1; next }
+		p && /^$/ { exit }
+		p { sub(/^     /, n++ ? "       " : "usage: "); print }'
+}
+
+need_mandoc() {
+	command -v mandoc >/dev/null || skip "mandoc is not installed"
+}
+
+@test "usage: -h prints the man page's SYNOPSIS on standard output" {
+	need_mandoc
+	for t in $TOOLS; do
+		want=$(synopsis "$t")
+		[[ "$want" == "usage: $t "* ]] || { echo "$t: no SYNOPSIS in man/$t.1"; false; }
+		run --separate-stderr "$BIN/$t" -h
+		[ "$status" -eq 0 ] && [ -z "$stderr" ] ||
+		    { echo "$t -h: status $status, stderr '$stderr'"; false; }
+		[ "$output" = "$want" ] ||
+		    { printf '%s -h:\n%s\nman/%s.1:\n%s\n' "$t" "$output" "$t" "$want"; false; }
+	done
+}
+
+@test "usage: a usage error prints the same SYNOPSIS on standard error" {
+	need_mandoc
+	for t in $TOOLS; do
+		want=$(synopsis "$t")
+		for args in "-Z" "a b"; do
+			# shellcheck disable=SC2086
+			run_failing 2 "$BIN/$t" $args
+			[ "${#stderr_lines[@]}" -gt 1 ] && [ "${stderr#*$'\n'}" = "$want" ] ||
+			    { printf '%s %s:\n%s\nman/%s.1:\n%s\n' "$t" "$args" "$stderr" "$t" "$want"; false; }
+		done
+		run_failing 2 "$BIN/$t" a b
+		[ "${stderr_lines[0]}" = "$t: one input file at most" ]
+	done
+}
+
+# bad TOOL OPTION ARG WHAT: TOOL -OPTION ARG is a usage error whose first
+# line is "TOOL: -OPTION ARG: not WHAT", followed by the usage.
+bad() {
+	run_failing 2 "$BIN/$1" "-$2" "$3" || return 1
+	local want="$1: -$2 $3: not $4"
+	if [ "${stderr_lines[0]}" != "$want" ] || [[ "${stderr_lines[1]}" != "usage: $1 "* ]]; then
+		printf 'got:\n%s\nwant:\n%s\nusage: %s ...\n' "$stderr" "$want" "$1"
+		return 1
+	fi
+}
+
+@test "usage: a bad option argument is said as PROG: -X ARG: not WHAT" {
+	bad dmsolve a x "a number >= 0"
+	bad dmsolve b -1 "a number >= 0"
+	bad dmsolve g nan "a number >= 0"
+	bad dmsolve k 0 "a number > 0"
+	bad dmsolve W 3 "K=W, a constraint number K >= 1 and a weight W > 0"
+	bad dmsolve W 0=1 "K=W, a constraint number K >= 1 and a weight W > 0"
+	bad dmsolve W 1=-1 "K=W, a constraint number K >= 1 and a weight W > 0"
+	bad dmstiff a -1 "a number >= 0"
+	bad dmstiff b x "a number >= 0"
+	bad dmeval d 25 "an order from 0 to 24"
+	bad dmeval n 0 "N or NU,NV, whole numbers from 1 to 1000000000"
+	bad dmeval n 3, "N or NU,NV, whole numbers from 1 to 1000000000"
+	bad dmeval n 100000,100000 "a grid of at most 1000000000 points"
+	bad dmeval t 0.5x "T or U,V"
+	bad dmeval p 1,2 "X,Y,Z"
+	bad dmdxf n 1,2,3 "N or NU,NV, whole numbers from 1 to 1000000"
+	bad dmdxf e 0 "a chord height above 0"
+	bad dmsvg s 640x0 "WIDTHxHEIGHT, each from 1 to 20000"
+	bad dmsvg v 30 "AZ,EL in degrees"
+	bad dmsvg b 1,0,0,1 "XMIN,YMIN,XMAX,YMAX with XMIN < XMAX and YMIN < YMAX"
+	bad dmsvg l nothing "a list of surface, polygon, curve, knots, points, constraints, legend, all"
+	bad dmrevolve a w "x, y or z"
+	bad dmrevolve A 0,0,0,1 "X,Y,Z,DX,DY,DZ"
+	bad dmrevolve t 1e999 "an angle in degrees"
+	bad dmextrude d 0,0 "DX,DY,DZ"
+}
