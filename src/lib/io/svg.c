@@ -836,6 +836,26 @@ begin_group(struct dm_out *o, const char *layer, const char *attrs)
 	out_str(o, ">\n");
 }
 
+/*
+ * "<g id="KIND-N"" for object i, with its colour as the attribute paint
+ * ("stroke", "fill") when paint is not NULL.
+ */
+static void
+object_group(struct dm_out *o, const char *kind, int i, const char *paint)
+{
+	out_str(o, "<g id=\"");
+	out_str(o, kind);
+	out_char(o, '-');
+	out_long(o, i + 1);
+	if (paint != NULL) {
+		out_str(o, "\" ");
+		out_str(o, paint);
+		out_str(o, "=\"");
+		out_str(o, colour(i));
+	}
+	out_str(o, "\">\n");
+}
+
 /* Element start "<path id="KIND-N" stroke="COLOUR"" into buf. */
 static const char *
 path_open(char *buf, size_t size, const char *kind, int i)
@@ -976,11 +996,7 @@ draw_surfaces(struct dm_out *o, const struct dm_doc *doc, const struct svg_view 
 	for (i = 0; i < doc->nobj; i++) {
 		if (doc->obj[i].kind != DM_OBJ_SURFACE)
 			continue;
-		out_str(o, "<g id=\"surface-");
-		out_long(o, i + 1);
-		out_str(o, "\" stroke=\"");
-		out_str(o, colour(i));
-		out_str(o, "\">\n");
+		object_group(o, "surface", i, "stroke");
 		sink_draw(&k, v, o, "<path");
 		sample_isolines(&doc->obj[i].surface, 0, &k);
 		sample_isolines(&doc->obj[i].surface, 1, &k);
@@ -1007,11 +1023,7 @@ draw_polygons(struct dm_out *o, const struct dm_doc *doc, const struct svg_view 
 			continue;
 		}
 		/* the control net: rows P(a, .) and columns P(., b) */
-		out_str(o, "<g id=\"net-");
-		out_long(o, i + 1);
-		out_str(o, "\" stroke=\"");
-		out_str(o, colour(i));
-		out_str(o, "\">\n");
+		object_group(o, "net", i, "stroke");
 		for (a = 0; a < s->nu; a++)
 			draw_polyline(o, v, s->P + 4L * a * s->nv, s->nv, 1, "<path");
 		for (b = 0; b < s->nv; b++)
@@ -1052,11 +1064,7 @@ draw_knots(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v)
 
 		if (doc->obj[i].kind != DM_OBJ_CURVE)
 			continue;
-		out_str(o, "<g id=\"knots-");
-		out_long(o, i + 1);
-		out_str(o, "\" stroke=\"");
-		out_str(o, colour(i));
-		out_str(o, "\">\n");
+		object_group(o, "knots", i, "stroke");
 		for (j = c->p; j <= c->n; j++) {
 			if (j > c->p && c->U[j] == c->U[j - 1])
 				continue;
@@ -1103,11 +1111,7 @@ draw_points(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v
 			P = ob->surface.P;
 			n = (long)ob->surface.nu * ob->surface.nv;
 		}
-		out_str(o, "<g id=\"points-");
-		out_long(o, i + 1);
-		out_str(o, "\" fill=\"");
-		out_str(o, colour(i));
-		out_str(o, "\">\n");
+		object_group(o, "points", i, "fill");
 		for (j = 0; j < n; j++) {
 			svg_pixel(v, P + 4 * j, px);
 			if (visible(v, px, POINT_R))
@@ -1135,9 +1139,7 @@ draw_constraints(struct dm_out *o, const struct dm_doc *doc, const struct svg_vi
 			continue;
 		col = colour(i);
 		before = before_curve(doc, i);
-		out_str(o, "<g id=\"constraints-");
-		out_long(o, i + 1);
-		out_str(o, "\">\n");
+		object_group(o, "constraints", i, NULL);
 		for (j = 0; j < ob->nrec; j++) {
 			record_mark(&ob->curve, before, &ob->rec[j], &m);
 			svg_pixel(v, m.a, a);
