@@ -57,7 +57,12 @@ dist_at() {
 
 @test "a record's W is the same as -W" {
 	sed 's/^point 0.5 4 2.5 0$/point 0.5 4 2.5 0 3.900495/' "$D/ex2" > "$T/rec.dm"
-	"$BIN/dmsolve" -x "$T/rec.dm" | grep '^cp' > "$T/a"
+	"$BIN/dmsolve" -x "$T/rec.dm" > "$T/rec.out"
+	# the record's weight is met: w(0.5) from the control weights and the
+	# basis values there (w_half), and every constraint in 3D
+	w_half "$T/rec.out" | max_within '$1 - 3.900495' 1e-12
+	constraint_check "$T/rec.out" 1e-12
+	grep '^cp' "$T/rec.out" > "$T/a"
 	"$BIN/dmsolve" -x -W 3=3.900495 "$D/ex2" | grep '^cp' > "$T/b"
 	diff "$T/a" "$T/b"
 }
@@ -73,7 +78,32 @@ dist_at() {
 @test "all weights equal: the same curve as the B-spline manipulation" {
 	sed 's/^\(cp [^ ]* [^ ]* [^ ]*\)$/\1 2.5/' "$D/ex1" > "$T/ex1r.dm"
 	[ "$(awk '$1 == "cp" && NF == 5' "$T/ex1r.dm" | wc -l)" -eq 6 ]
-	"$BIN/dmsolve" -x "$D/ex1" | grep '^cp' > "$T/b"
+	"$BIN/dmsolve" -x "$D/ex1" > "$T/b.dm"
+	# The B-spline manipulation itself, by the null-space conditions rather
+	# than the solver's Schur complement: the five point constraints hold,
+	# and they leave each coordinate one free direction, v = (0, 1, -r, r,
+	# -1, 0) with r = 967/825 (B v = 0 with the basis values at 0.25,
+	# (1/216, 4835/10584, 3275/7056, 25/336) on points 0..3, mirrored at
+	# 0.75), along which the energy is least: v^T K P = 0, K from dmstiff.
+	constraint_check "$T/b.dm" 1e-12
+	"$BIN/dmstiff" "$D/ex1" > "$T/k.dm"
+	awk 'FNR == 1 { f++ }
+	    f == 1 && $1 == "row" { for (k = 3; k <= NF; k++) K[$2, $2 + k - 3] = K[$2 + k - 3, $2] = $k }
+	    f == 2 && $1 == "cp" { for (c = 0; c < 3; c++) P[n, c] = $(c + 2); n++ }
+	    END {
+		v[2] = 1; v[3] = -967 / 825; v[4] = 967 / 825; v[5] = -1
+		for (c = 0; c < 3; c++) {
+			g = a = 0
+			for (i = 0; i < 6; i++)
+				for (j = 0; j < 6; j++) {
+					t = v[i + 1] * K[i, j] * P[j, c]
+					g += t
+					a += t < 0 ? -t : t
+				}
+			print (a > 0 ? g / a : 0)
+		}
+	    }' "$T/k.dm" "$T/b.dm" | max_within '$1' 1e-14
+	grep '^cp' "$T/b.dm" > "$T/b"
 	"$BIN/dmsolve" -x "$T/ex1r.dm" | grep '^cp' > "$T/r"
 	paste "$T/b" "$T/r" | awk '{ for (k = 2; k <= 4; k++) print $k - $(k + 4); print $9 - 2.5 }' |
 	    max_within '$1' 1e-12
