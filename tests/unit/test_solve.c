@@ -281,7 +281,8 @@ main(void)
 			mkcurve(&c, 6, 3, U1, P1, NULL);
 			o = opts(1, 1);
 			o.penalty = k;
-			run(&c, r, 5, &o, &e);
+			if (run(&c, r, 5, &o, &e) != 0)
+				mono = 0;
 			d = maxdiff(&c, &ex);
 			printf("# a = %g: %.3e from exact\n", k, d);
 			if (!(d < prev / 50))
@@ -293,10 +294,10 @@ main(void)
 		ok(mono && prev < 1e-6, "%s", what);
 		mkcurve(&c, 6, 3, U1, P1, NULL);
 		o = opts(1, 1);
-		run(&c, r, 5, &o, &e);
+		i = run(&c, r, 5, &o, &e);
 		d = maxdiff(&c, &ex);
 		snprintf(what, sizeof what, "default penalty is within 1e-7 of exact (%.1e)", d / 8);
-		ok(d / 8 < 1e-7, "%s", what);
+		ok(i == 0 && d / 8 < 1e-7, "%s", what);
 		curve_free(&c);
 	}
 
@@ -346,9 +347,9 @@ main(void)
 		r[12] = rec(DM_REC_POINT, 0, 0.4, pt[0], pt[1], pt[2]);
 		o.gamma = 0;
 		o.exact = 1;
-		run(&c, r + 12, 1, &o, &e);
+		i = run(&c, r + 12, 1, &o, &e);
 		snprintf(what, sizeof what, "rest mode: a constraint the input meets leaves it (%.1e)", maxdiff(&c, &ref));
-		ok(maxdiff(&c, &ref) < 1e-12, "%s", what);
+		ok(i == 0 && maxdiff(&c, &ref) < 1e-12, "%s", what);
 	}
 	curve_free(&c);
 	curve_free(&ref);
@@ -356,7 +357,7 @@ main(void)
 	/* A force bends a straight beam held at its ends the way a beam bends. */
 	{
 		double line[3 * 9], lo[3], hi[3], mid[3], mid2[3], U[9 + 4];
-		int j, sym = 1;
+		int j, sym, solved;
 
 		for (i = 0; i < 9; i++) {
 			line[3 * i] = i / 8.0;
@@ -369,10 +370,12 @@ main(void)
 		mkcurve(&c, 9, 3, U, line, NULL);
 		o = opts(0, 1);
 		o.exact = 1;
-		ok(run(&c, r, 3, &o, &e) == 0, "beam: ends held, a force down in the middle");
+		solved = run(&c, r, 3, &o, &e) == 0;
+		ok(solved, "beam: ends held, a force down in the middle");
 		curve_point(&c, 0.5, mid);
 		ok(mid[1] < 0, "beam: the middle moves the way the force pushes");
-		for (j = 1; j < 10; j++) {
+		/* The input line is symmetric too: only a solved curve counts. */
+		for (sym = solved, j = 1; j < 10; j++) {
 			curve_point(&c, 0.5 - j / 20.0, lo);
 			curve_point(&c, 0.5 + j / 20.0, hi);
 			if (fabs(lo[1] - hi[1]) > 1e-12 || fabs(lo[0] + hi[0] - 1) > 1e-12 || lo[1] < mid[1] || lo[1] > 0)
@@ -382,10 +385,10 @@ main(void)
 		curve_free(&c);
 		r[2].x[1] = -2;
 		mkcurve(&c, 9, 3, U, line, NULL);
-		run(&c, r, 3, &o, &e);
+		i = run(&c, r, 3, &o, &e);
 		curve_point(&c, 0.5, mid2);
 		snprintf(what, sizeof what, "beam: twice the force, twice the deflection (%.6g vs %.6g)", mid2[1], mid[1]);
-		ok(fabs(mid2[1] - 2 * mid[1]) < 1e-12, "%s", what);
+		ok(solved && i == 0 && fabs(mid2[1] - 2 * mid[1]) < 1e-12, "%s", what);
 		curve_free(&c);
 	}
 
@@ -401,13 +404,14 @@ main(void)
 		r[4] = rec(DM_REC_POINT, 0, 1, 8, 0, 0);
 		for (j = 0; j < 2; j++) {
 			double d = 0;
+			int rc;
 
 			mkcurve(&c, 6, 3, U1, P1, W);
 			mkcurve(&ref, 6, 3, U1, P1, NULL);
 			o = opts(1, 1);
 			o.exact = j;
-			run(&c, r, 5, &o, &e);
-			run(&ref, r, 5, &o, &e);
+			rc = run(&c, r, 5, &o, &e);
+			rc |= run(&ref, r, 5, &o, &e);
 			for (i = 0; i < 6; i++) {
 				int cc;
 
@@ -424,7 +428,7 @@ main(void)
 			 */
 			snprintf(what, sizeof what, "%s: NURBS with equal weights = the B-spline manipulation (%.1e)",
 			    j ? "exact" : "penalty", d);
-			ok(d < (j ? 1e-12 : 1e-6 * 8), "%s", what);
+			ok(rc == 0 && d < (j ? 1e-12 : 1e-6 * 8), "%s", what);
 			curve_free(&c);
 			curve_free(&ref);
 		}
