@@ -11,6 +11,7 @@
 #include "band.h"
 #include "basis.h"
 #include "curve.h"
+#include "dense.h"
 #include "dmlimits.h"
 #include "invert.h"
 #include "mem.h"
@@ -86,55 +87,6 @@ add_rows(struct sys *s, int use_a)
 	}
 }
 
-/* Dense Cholesky S = R^T R of the m x m Schur complement, in place (upper). */
-static int
-schur_factor(double *S, int m, int *bad)
-{
-	int i, j, k;
-	double d;
-
-	for (i = 0; i < m; i++) {
-		d = S[i * m + i];
-		for (k = 0; k < i; k++)
-			d -= S[k * m + i] * S[k * m + i];
-		/*
-		 * A pivot that keeps less than 1e-10 of the diagonal: constraint
-		 * i is (nearly) a combination of those before it.
-		 */
-		if (!(d > 1e-10 * S[i * m + i])) {
-			*bad = i;
-			return -1;
-		}
-		d = sqrt(d);
-		S[i * m + i] = d;
-		for (j = i + 1; j < m; j++) {
-			double v = S[i * m + j];
-
-			for (k = 0; k < i; k++)
-				v -= S[k * m + i] * S[k * m + j];
-			S[i * m + j] = v / d;
-		}
-	}
-	return 0;
-}
-
-/* Solve R^T R x = b with the leading q x q block of the factor. */
-static void
-schur_solve(const double *R, int m, int q, double *x)
-{
-	int i, k;
-
-	for (i = 0; i < q; i++) {
-		for (k = 0; k < i; k++)
-			x[i] -= R[k * m + i] * x[k];
-		x[i] /= R[i * m + i];
-	}
-	for (i = q - 1; i >= 0; i--) {
-		for (k = i + 1; k < q; k++)
-			x[i] -= R[i * m + k] * x[k];
-		x[i] /= R[i * m + i];
-	}
-}
 
 /*
  * S = B H^-1 B^T, a banded solve per constraint (three to a pass): O(m n p)
@@ -144,8 +96,8 @@ schur_solve(const double *R, int m, int q, double *x)
 static int
 schur_build(struct sys *s, const struct solve_con *con, struct dm_err *e)
 {
-	int n = s->n, p = s->p, m = s->m, k, l, i, c, nc, bad;
-	double *S = s->schur, *z;
+	int n = s->n, p = s->p, m = s->m, k, l, i, c, nc, bad, who = -1;
+	double *S = s->schur, *z, best = 0;
 
 	/* Columns H^-1 B_l^T, SYS_COLS to a pass of the banded solve. */
 	for (l = 0; l < m; l += nc) {
@@ -162,35 +114,21 @@ schur_build(struct sys *s, const struct solve_con *con, struct dm_err *e)
 	for (k = 0; k < m; k++)
 		for (l = k + 1; l < m; l++)
 			S[k * m + l] = S[l * m + k] = (S[k * m + l] + S[l * m + k]) / 2;
-	if (schur_factor(S, m, &bad) == 0)
+	if (dense_chol_factor(S, m, &bad) == 0)
 		return 0;
-	{
-		/* Which earlier constraints is constraint bad a combination of? */
-		double *y = s->lam, best = 0;
-		int who = -1;
-
-		if (bad > 0) {
-			for (k = 0; k < bad; k++)
-				y[k] = S[k * m + bad];	/* R^-T S(0..bad-1, bad), already applied */
-			/* S[k][bad] for k < bad now holds R^-T column; finish with R^-1. */
-			for (i = bad - 1; i >= 0; i--) {
-				for (k = i + 1; k < bad; k++)
-					y[i] -= S[i * m + k] * y[k];
-				y[i] /= S[i * m + i];
-			}
-			for (k = 0; k < bad; k++)
-				if (fabs(y[k]) > best) {
-					best = fabs(y[k]);
-					who = k;
-				}
+	/* Which earlier constraint is constraint bad most a combination of? */
+	dense_chol_depend(S, m, bad, s->lam);
+	for (k = 0; k < bad; k++)
+		if (fabs(s->lam[k]) > best) {
+			best = fabs(s->lam[k]);
+			who = k;
 		}
-		if (who >= 0)
-			return dm_errf(e, con[bad].rec->file, con[bad].rec->line,
-			    "exact constraints conflict or depend on each other: this one and the one at line %ld (add them as one, move one, or use the penalty method)",
-			    con[who].rec->line);
+	if (who >= 0)
 		return dm_errf(e, con[bad].rec->file, con[bad].rec->line,
-		    "exact constraint cannot be met: its row is zero");
-	}
+		    "exact constraints conflict or depend on each other: this one and the one at line %ld (add them as one, move one, or use the penalty method)",
+		    con[who].rec->line);
+	return dm_errf(e, con[bad].rec->file, con[bad].rec->line,
+	    "exact constraint cannot be met: its row is zero");
 }
 
 /*
@@ -234,7 +172,7 @@ sys_solve(struct sys *s, const double *f, const double *t, double *x, int nc)
 
 		for (k = 0; k < m; k++)
 			lam[k] = row_dot(&s->row[k], p, y + (size_t)c * n) - t[c * m + k];
-		schur_solve(s->schur, m, m, lam);
+		dense_chol_solve(s->schur, m, lam);
 		for (k = 0; k < m; k++)
 			row_axpy(&s->row[k], p, -lam[k], x + (size_t)c * n);
 	}
@@ -261,7 +199,7 @@ sys_solve(struct sys *s, const double *f, const double *t, double *x, int nc)
 			for (k = 0; k < m; k++)
 				dl[k] = row_dot(&s->row[k], p, y + (size_t)c * n) -
 				    (t[c * m + k] - row_dot(&s->row[k], p, xc));
-			schur_solve(s->schur, m, m, dl);
+			dense_chol_solve(s->schur, m, dl);
 			for (k = 0; k < m; k++)
 				row_axpy(&s->row[k], p, -dl[k], rs + (size_t)c * n);
 		}
@@ -469,57 +407,6 @@ known_at(const struct solve_report *r, int k, int j)
 	return -1;
 }
 
-/* LU with partial pivoting of the dense n x n a, in place. */
-static int
-lu_factor(double *a, int n, int *piv)
-{
-	int i, j, k, b;
-	double t, big = 0;
-
-	for (i = 0; i < n * n; i++)
-		if (fabs(a[i]) > big)
-			big = fabs(a[i]);
-	for (k = 0; k < n; k++) {
-		for (b = k, i = k + 1; i < n; i++)
-			if (fabs(a[i * n + k]) > fabs(a[b * n + k]))
-				b = i;
-		piv[k] = b;
-		if (!(fabs(a[b * n + k]) > 1e-13 * big))
-			return -1;
-		for (j = 0; j < n; j++) {
-			t = a[k * n + j];
-			a[k * n + j] = a[b * n + j];
-			a[b * n + j] = t;
-		}
-		for (i = k + 1; i < n; i++) {
-			a[i * n + k] /= a[k * n + k];
-			for (j = k + 1; j < n; j++)
-				a[i * n + j] -= a[i * n + k] * a[k * n + j];
-		}
-	}
-	return 0;
-}
-
-static void
-lu_solve(const double *a, const int *piv, int n, double *x)
-{
-	int i, j;
-	double t;
-
-	for (i = 0; i < n; i++) {
-		t = x[piv[i]];
-		x[piv[i]] = x[i];
-		x[i] = t;
-		for (j = 0; j < i; j++)
-			x[i] -= a[i * n + j] * x[j];
-	}
-	for (i = n - 1; i >= 0; i--) {
-		for (j = i + 1; j < n; j++)
-			x[i] -= a[i * n + j] * x[j];
-		x[i] /= a[i * n + i];
-	}
-}
-
 /*
  * The unknown lower derivatives (uk, uj: constraint and order) and the
  * factored I - J of the Newton iteration: column b of J is the change of
@@ -579,7 +466,7 @@ newton_jacobian(struct sys *s, const struct dm_curve *c, const struct solve_repo
 	free(t);
 	free(dx);
 	free(P);
-	if (lu_factor(J, nu, *pivp) < 0) {
+	if (dense_lu_factor(J, nu, *pivp) < 0) {
 		const struct dm_record *x = r->con[uk[0]].rec;
 
 		return dm_errc(e, DM_ENUMERIC, x->file, x->line,
@@ -1000,7 +887,7 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 		}
 		/* Newton: est += (I - J)^-1 res, per coordinate (J is the same). */
 		for (cc = 0; cc < 3; cc++) {
-			lu_solve(J, piv, nu, res + (size_t)cc * nu);
+			dense_lu_solve(J, piv, nu, res + (size_t)cc * nu);
 			for (i = 0; i < nu; i++)
 				est[((size_t)uk[i] * (DM_MAXDEG + 1) + uj[i]) * 3 + cc] += res[(size_t)cc * nu + i];
 		}
