@@ -3,7 +3,7 @@
 # the unit circle (radius 1, C . C' = 0, cos and sin at known parameters,
 # the closest point to (2, 0, 0)), the quadratic Bezier curve
 # C(t) = (2t, 4t(1-t), 0) and the bilinear patch S(u, v) = (u, v, uv).
-# Every bad input of issue 2 is one case: exit 1, one stderr line naming
+# Every bad input dm(5) names is one case: exit 1, one stderr line naming
 # the real file and line, nothing on stdout.
 
 bats_require_minimum_version 1.5.0

@@ -1,5 +1,5 @@
 #!/usr/bin/env bats
-# Hostile input (issue 7): every case of tests/bad/EXPECT (see the comment
+# Hostile input: every case of tests/bad/EXPECT (see the comment
 # at its top), generated extremes (a 10 MB line, lines at the length
 # limit), and output safety (a full disk, a closed pipe, -o FILE kept on
 # failure).  Every run has a hang guard (timeout, not a speed assertion)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bats
-# Number text end to end (issue 8): the generated power-of-ten table is
+# Number text end to end: the generated power-of-ten table is
 # what its generator writes; numbers spelt in every form the contract
 # allows are read exactly and printed in the shortest form (expected text
 # worked out by hand from dm(5) and num.h); malformed numbers are errors.

@@ -75,7 +75,7 @@ span_check(const double *U, int n, int p, long per, long budget,
 	long spans = sample_nspans(U, n, p);
 
 	if (per > (budget - 1) / spans)
-		return dm_errf(e, NULL, 0,
+		return dm_errc(e, DM_ELIMIT, NULL, 0,
 		    "%ld knot spans of %ld points each exceed %ld sampled points: ask for fewer (-n)",
 		    spans, per, DXF_MAXPOINTS);
 	return 0;

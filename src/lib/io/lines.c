@@ -1,3 +1,8 @@
+/*
+ * lines.c - the lexical layer of dm(5) and of the column files: input read
+ * in blocks, each line split in place into tokens, comments dropped, and
+ * the first line that breaks a rule (too long, a NUL byte) reported.
+ */
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>

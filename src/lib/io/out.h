@@ -26,7 +26,9 @@ struct dm_out {
 /*
  * Open for writing to path, or to standard output when path is NULL or
  * "-".  A named file is written to a temporary file in the same directory
- * and renamed over path by out_close(o, 1).
+ * and renamed over path by out_close(o, 1, e).  0, or -1 with e filled
+ * (no memory, the temporary file cannot be made); after a failure o holds
+ * nothing and must not be closed.
  */
 int out_open(struct dm_out *o, const char *path, struct dm_err *e);
 
