@@ -6,6 +6,12 @@
 
 bats_require_minimum_version 1.5.0
 
+# make without the settings of a make that runs this test (make
+# asan-check passes B=build-asan and its CFLAGS down through MAKEFLAGS).
+mk() {
+	env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make "$@"
+}
+
 setup() {
 	ROOT=$(cd "$BATS_TEST_DIRNAME/.." && pwd)
 	T=$BATS_TEST_TMPDIR
@@ -22,7 +28,7 @@ copy_tree() {
 # HEADER, with the Makefile's rule for that layer's objects.
 probe() {
 	printf '#include "%s"\nint zz_probe;\n' "$2" > "$T/tree/src/lib/$1/zz_probe.c"
-	run make -C "$T/tree" -s "build/lib/$1/zz_probe.o"
+	run mk -C "$T/tree" -s "build/lib/$1/zz_probe.o"
 	rm -f "$T/tree/src/lib/$1/zz_probe.c"
 }
 
@@ -50,17 +56,17 @@ probe() {
 	copy_tree
 	# a geom header that reaches up into the model
 	printf '#include "doc.h"\n' > "$T/tree/src/lib/geom/zz_bad.h"
-	run make -C "$T/tree" -s layers
+	run mk -C "$T/tree" -s layers
 	[ "$status" -ne 0 ]
 	[[ "$output" == *"geom may use geom but cannot include src/lib/geom/zz_bad.h"* ]]
 	rm "$T/tree/src/lib/geom/zz_bad.h"
-	run make -C "$T/tree" -s layers
+	run mk -C "$T/tree" -s layers
 	[ "$status" -eq 0 ]
 	[[ "$output" == *"every rule holds"* ]]
 }
 
 @test "install puts tools and pages with their modes; uninstall takes them away" {
-	run make -C "$ROOT" -s install DESTDIR="$T/root" PREFIX=/usr/local
+	run mk -C "$ROOT" -s install DESTDIR="$T/root" PREFIX=/usr/local
 	[ "$status" -eq 0 ]
 	for t in "$ROOT"/src/dm*.c; do
 		f=$T/root/usr/local/bin/$(basename "$t" .c)
@@ -70,21 +76,21 @@ probe() {
 		[ "$(stat -c %a "$T/root/usr/local/share/man/man1/$(basename "$m")")" = 644 ]
 	done
 	[ "$(stat -c %a "$T/root/usr/local/share/man/man5/dm.5")" = 644 ]
-	run make -C "$ROOT" -s uninstall DESTDIR="$T/root" PREFIX=/usr/local
+	run mk -C "$ROOT" -s uninstall DESTDIR="$T/root" PREFIX=/usr/local
 	[ "$status" -eq 0 ]
 	[ -z "$(find "$T/root" -type f)" ]
 }
 
 @test "the dist tarball holds every tracked file and builds on its own" {
 	command -v git >/dev/null && git -C "$ROOT" rev-parse HEAD >/dev/null 2>&1 || skip "not a git checkout"
-	run make -C "$ROOT" -s dist B="$T/b"
+	run mk -C "$ROOT" -s dist B="$T/b"
 	[ "$status" -eq 0 ]
 	tarball=$(ls "$T"/b/dm-*.tar.gz)
 	tar -tzf "$tarball" | sed 's|^dm-[^/]*/||' | grep -v '/$' | grep . | sort > "$T/in-tar"
 	git -C "$ROOT" ls-tree -r --name-only HEAD | sort > "$T/tracked"
 	diff "$T/tracked" "$T/in-tar"
 	mkdir "$T/unpack" && tar -xzf "$tarball" -C "$T/unpack"
-	run make -C "$T"/unpack/dm-* -s -j2
+	run mk -C "$T"/unpack/dm-* -s -j2
 	[ "$status" -eq 0 ]
 	run "$T"/unpack/dm-*/bin/dmeval -n 2 "$T"/unpack/dm-*/data/circle.dm
 	[ "$output" = "1 0 0
