@@ -162,8 +162,6 @@ verbose(const struct dm_curve *c, const struct solve_report *r, int exact)
 		fprintf(stderr, "; condition estimate %.3g", r->cond);
 		if (!exact && r->ncon > 0)
 			fprintf(stderr, "; penalty up to %.3g", r->penalty_max);
-		if (r->iterations > 1)
-			fprintf(stderr, "; %d rational iterations", r->iterations);
 		fputc('\n', stderr);
 	}
 }

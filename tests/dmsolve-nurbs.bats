@@ -124,8 +124,11 @@ dist_at() {
 		[ -n "$x" ] || tol=1e-6
 		constraint_check "$T/out.dm" $tol
 	done
+	# one linear solve: -v names no iteration
 	run --separate-stderr "$BIN/dmsolve" -x -v "$T/tan.dm"
-	echo "$stderr" | grep -q 'rational iterations'
+	[ "$status" -eq 0 ]
+	echo "$stderr" | grep -q 'residual'
+	! echo "$stderr" | grep -q 'iteration'
 }
 
 @test "rational rest mode: nothing to do returns the input; a drag holds; pin holds" {
@@ -147,8 +150,9 @@ dist_at() {
 	expect_bad_input "dmsolve: $T/t.dm:26: " "tangent" "$BIN/dmsolve" -W 3=2 "$T/t.dm"
 }
 
-@test "rational tangents where the weights change fast: newton converges in two steps" {
-	# a plain fixed-point iteration contracts by only 0.98 a step here
+@test "rational tangents where the weights change fast hold in 3D, by one linear solve" {
+	# weights from 0.01 to 100: an iteration on the lower derivatives
+	# contracted by only 0.98 a step here
 	cat > "$T/fast.dm" <<-'EOF'
 	curve
 	degree 3
@@ -167,7 +171,7 @@ dist_at() {
 	EOF
 	run --separate-stderr "$BIN/dmsolve" -x -v "$T/fast.dm"
 	[ "$status" -eq 0 ]
-	echo "$stderr" | grep -q '; 2 rational iterations'
+	! echo "$stderr" | grep -q 'iteration'
 	echo "$output" > "$T/out.dm"
 	# the curve is large here (energy 6e10): relative to its size
 	size=$(awk '$1 == "cp" { for (k = 2; k <= 4; k++) { v = $k < 0 ? -$k : $k; if (v > m) m = v } } END { print m }' "$T/out.dm")

@@ -18,14 +18,6 @@
 #include "solve.h"
 #include "stiffness.h"
 
-/*
- * Newton steps of the rational derivative iteration before it is a
- * failure (two suffice: the map is affine), and the most unknowns it takes
- * (one banded solve each, and a dense LU of that order).
- */
-#define MAXITER		8
-#define MAXUNKNOWN	200
-
 /* The most coordinates solved together: x, y and z. */
 #define SYS_COLS	3
 
@@ -284,23 +276,6 @@ to_cartesian(int n, const double *Ph, int rational, const double *D, double *P)
 	}
 }
 
-/* The larger of m and the largest |x|, |y|, |z| of n points x y z w. */
-static double
-max_abs_xyz(const double *P, int n, double m)
-{
-	size_t i, len = 4 * (size_t)n;
-
-	for (i = 0; i < len; i += 4) {
-		if (fabs(P[i]) > m)
-			m = fabs(P[i]);
-		if (fabs(P[i + 1]) > m)
-			m = fabs(P[i + 1]);
-		if (fabs(P[i + 2]) > m)
-			m = fabs(P[i + 2]);
-	}
-	return m;
-}
-
 /* Resolve the records to constraints at parameters, and collect the forces. */
 static int
 resolve(const struct dm_curve *c, const struct dm_record *const *rec, int nrec,
@@ -392,21 +367,6 @@ determined(const struct dm_curve *c, const struct solve_report *r, double alpha,
 	    "bending alone (alpha 0) leaves straight lines free: give two point constraints at different parameters, or a point and a tangent, or stretching (-a)");
 }
 
-/*
- * The constraint that gives C^(j)(T) exactly for constraint k (one of
- * order j at the same parameter), or -1: that derivative is unknown.
- */
-static int
-known_at(const struct solve_report *r, int k, int j)
-{
-	int l;
-
-	for (l = 0; l < r->ncon; l++)
-		if (r->con[l].order == j && r->con[l].t == r->con[k].t)
-			return l;
-	return -1;
-}
-
 /* The condition message the man page documents. */
 static int
 singular_error(const struct dm_curve *c, int row, struct dm_err *e)
@@ -452,14 +412,15 @@ struct solve_work {
 	double *D;		/* rest mode: the displacement Ph - Ph0 */
 	double *f;		/* forces: 3 columns of n */
 	double *tgt, *tt;	/* 3 m targets; rest mode's for D */
-	double *est;		/* guessed C^(j)(T_k): 3 at (k (DM_MAXDEG + 1) + j) 3 */
 	double *wd;		/* w^(j)(T_k) at k (DM_MAXDEG + 1) + j */
-	/* The rational derivative iteration, with nu unknowns (uk, uj). */
-	int nu, *uk, *uj, *piv;
-	double *J;		/* nu x nu: I - J, factored */
-	double *res;		/* 3 columns of nu */
-	double *P;		/* 4 n: a trial curve's control points */
-	double *dt, *dx;	/* m + 1 targets, n unknowns: J's probes */
+	/*
+	 * A rational curve with derivative constraints (split): its weights
+	 * come from the point-type constraints alone, by the system sw of
+	 * their mw rows (wcon), before the x, y, z system s takes every row.
+	 */
+	int split, mw;
+	struct sys sw;
+	struct solve_con *wcon;
 };
 
 /* The stiffness used, -a/-b or the block's, and whether it has energy. */
@@ -492,6 +453,29 @@ stiffness_used(const struct dm_curve *c, const struct dm_stiffness *st,
 }
 
 /*
+ * Whether the point-type constraints alone fix the linear functions, which
+ * cost no bending energy: the weights of a rational curve are solved from
+ * them alone.  Always when there are no derivative constraints (determined
+ * has checked all of them then).
+ */
+static int
+two_points(const struct solve_report *r)
+{
+	int k, first = -1, derivs = 0;
+
+	for (k = 0; k < r->ncon; k++) {
+		derivs += r->con[k].order > 0;
+		if (r->con[k].order > 0)
+			continue;
+		if (first < 0)
+			first = k;
+		else if (r->con[k].t != r->con[first].t)
+			return 1;
+	}
+	return derivs == 0;
+}
+
+/*
  * Whether the constraints and forces pose a problem with one answer: -1
  * (e filled) when not, 1 for rest mode with nothing to do (the answer is
  * the input), 0 to solve.
@@ -509,8 +493,13 @@ check_problem(const struct dm_curve *c, const struct solve_opts *o,
 		if (o->gamma == 0)
 			return dm_errf(e, r->force[0]->file, r->force[0]->line,
 			    "forces without constraints move the curve without bound: add a constraint, or an elastic foundation (-g)");
-	} else if (!(o->rest && o->gamma > 0) && determined(c, r, alpha, e) < 0)
-		return -1;
+	} else if (!(o->rest && o->gamma > 0)) {
+		if (determined(c, r, alpha, e) < 0)
+			return -1;
+		if (c->rational && alpha == 0 && !two_points(r))
+			return dm_errf(e, c->file, c->line,
+			    "bending alone (alpha 0) leaves the weights' straight lines free: a rational curve with derivative constraints needs two point, pin or drag constraints at different parameters, or stretching (-a)");
+	}
 	if (o->exact && r->ncon > DM_MAXEXACT)
 		return dm_errc(e, DM_ELIMIT, c->file, c->line, "%d constraints: exact mode takes at most %d (use the penalty method)",
 		    r->ncon, DM_MAXEXACT);
@@ -518,38 +507,62 @@ check_problem(const struct dm_curve *c, const struct solve_opts *o,
 }
 
 /*
- * How many lower derivatives C^(j)(T) of rational derivative constraints
- * no constraint gives: the iteration's unknowns.
+ * A system's arrays for n unknowns, half bandwidth p and m rows: the band
+ * H (factored in place by the penalty method, copied into U by exact
+ * mode), the rows, the multipliers, and exact mode's 6 n of work for three
+ * columns and its m x m Schur complement.  0, or -1 when memory ran out
+ * (sys_free frees what was had).
  */
 static int
-count_unknowns(const struct solve_report *r, int rational)
+sys_alloc(struct sys *s, int n, int p, int m, int exact)
 {
-	int k, j, nu = 0;
+	size_t len = (size_t)n * (size_t)(p + 1);
 
-	for (k = 0; rational && k < r->ncon; k++)
-		for (j = 0; j < r->con[k].order; j++)
-			if (known_at(r, k, j) < 0)
-				nu++;
-	return nu;
+	s->n = n;
+	s->p = p;
+	s->m = m;
+	s->exact = exact;
+	s->row = calloc((size_t)m + 1, sizeof *s->row);
+	s->H = mem_zalloc(len, sizeof *s->H);
+	s->U = exact ? mem_alloc(len, sizeof *s->U) : s->H;
+	s->lam = malloc((SYS_COLS * (size_t)m + 1) * sizeof *s->lam);
+	s->dlam = malloc((SYS_COLS * (size_t)m + 1) * sizeof *s->dlam);
+	if (exact) {
+		s->t1 = mem_alloc(SYS_COLS * (size_t)n, sizeof *s->t1);
+		s->t2 = mem_alloc(SYS_COLS * (size_t)n, sizeof *s->t2);
+		s->schur = malloc(((size_t)m * (size_t)m + 1) * sizeof *s->schur);
+	}
+	return s->row && s->H && s->U && s->lam && s->dlam &&
+	    (!exact || (s->t1 && s->t2 && s->schur)) ? 0 : -1;
+}
+
+static void
+sys_free(struct sys *s)
+{
+	free(s->row);
+	if (s->U != s->H)
+		free(s->U);
+	free(s->H);
+	free(s->t1);
+	free(s->t2);
+	free(s->lam);
+	free(s->dlam);
+	free(s->schur);
 }
 
 /*
- * Memory: the band H (factored in place by the penalty method, copied
- * into U by exact mode), the homogeneous solution Ph, and only what the
- * case needs besides (the input's homogeneous columns Ph0 when rational
- * or in rest mode, D in rest mode, f with forces, exact mode's 6 n of
- * work for three columns and its m x m Schur complement, the rational
- * iteration's 5 n and nu^2): with the curve's own 5 n, 12 n doubles for a
- * cubic by the penalty method, 22 n exactly.  Too many unknowns for the
- * iteration are refused later (solve_xyz), in their turn.
+ * Memory: the systems (sys_alloc), the homogeneous solution Ph, and only
+ * what the case needs besides (the input's homogeneous columns Ph0 when
+ * rational or in rest mode, D in rest mode, f with forces, the weight
+ * system of a split case): with the curve's own 5 n, 12 n doubles for a
+ * cubic by the penalty method, 22 n exactly.
  */
 static int
 work_alloc(struct solve_work *w, const struct dm_curve *c,
     const struct solve_opts *o, const struct solve_report *r, struct dm_err *e)
 {
-	struct sys *s = &w->s;
-	size_t n = (size_t)c->n, m = (size_t)r->ncon, len = n * (size_t)(c->p + 1);
-	int ok;
+	size_t n = (size_t)c->n, m = (size_t)r->ncon;
+	int ok, k;
 
 	w->n = c->n;
 	w->p = c->p;
@@ -558,6 +571,10 @@ work_alloc(struct solve_work *w, const struct dm_curve *c,
 	w->rational = c->rational;
 	w->nh = 3 + c->rational;
 	w->keep0 = c->rational || o->rest;
+	for (k = 0; k < w->m; k++) {
+		w->split |= w->rational && r->con[k].order > 0;
+		w->mw += r->con[k].order == 0;
+	}
 	w->Ph = mem_alloc((size_t)w->nh * n, sizeof *w->Ph);
 	if (w->keep0)
 		w->Ph0 = mem_alloc((size_t)w->nh * n, sizeof *w->Ph0);
@@ -567,42 +584,13 @@ work_alloc(struct solve_work *w, const struct dm_curve *c,
 		w->f = mem_zalloc(3 * n, sizeof *w->f);
 	w->tgt = malloc((3 * m + 1) * sizeof *w->tgt);
 	w->tt = malloc((3 * m + 1) * sizeof *w->tt);
-	w->est = calloc(3 * (m + 1) * (DM_MAXDEG + 1), sizeof *w->est);
 	w->wd = calloc((m + 1) * (DM_MAXDEG + 1), sizeof *w->wd);
 	ok = w->Ph && (!w->keep0 || w->Ph0) && (!o->rest || w->D) && (!w->nf || w->f) &&
-	    w->tgt && w->tt && w->est && w->wd;
-
-	s->n = w->n;
-	s->p = w->p;
-	s->m = w->m;
-	s->exact = o->exact;
-	s->row = calloc(m + 1, sizeof *s->row);
-	s->H = mem_zalloc(len, sizeof *s->H);
-	/* The penalty method factors H in place; exact mode keeps H. */
-	s->U = o->exact ? mem_alloc(len, sizeof *s->U) : s->H;
-	s->lam = malloc((SYS_COLS * m + 1) * sizeof *s->lam);
-	s->dlam = malloc((SYS_COLS * m + 1) * sizeof *s->dlam);
-	if (o->exact) {
-		s->t1 = mem_alloc(SYS_COLS * n, sizeof *s->t1);
-		s->t2 = mem_alloc(SYS_COLS * n, sizeof *s->t2);
-		s->schur = malloc((m * m + 1) * sizeof *s->schur);
-	}
-	ok = ok && s->row && s->H && s->U && s->lam && s->dlam &&
-	    (!o->exact || (s->t1 && s->t2 && s->schur));
-
-	w->nu = count_unknowns(r, c->rational);
-	if (w->nu > 0 && w->nu <= MAXUNKNOWN) {
-		size_t nu = (size_t)w->nu;
-
-		w->uk = malloc(nu * sizeof *w->uk);
-		w->uj = malloc(nu * sizeof *w->uj);
-		w->piv = malloc(nu * sizeof *w->piv);
-		w->J = malloc(nu * nu * sizeof *w->J);
-		w->res = malloc(3 * nu * sizeof *w->res);
-		w->P = mem_zalloc(4 * n, sizeof *w->P);
-		w->dt = calloc(m + 1, sizeof *w->dt);
-		w->dx = mem_alloc(n, sizeof *w->dx);
-		ok = ok && w->uk && w->uj && w->piv && w->J && w->res && w->P && w->dt && w->dx;
+	    w->tgt && w->tt && w->wd;
+	ok = sys_alloc(&w->s, w->n, w->p, w->m, o->exact) == 0 && ok;
+	if (w->split) {
+		w->wcon = calloc((size_t)w->mw + 1, sizeof *w->wcon);
+		ok = sys_alloc(&w->sw, w->n, w->p, w->mw, o->exact) == 0 && w->wcon && ok;
 	}
 	if (!ok)
 		return dm_errc(e, DM_ENOMEM, c->file, c->line, "out of memory");
@@ -618,25 +606,10 @@ work_free(struct solve_work *w)
 	free(w->f);
 	free(w->tgt);
 	free(w->tt);
-	free(w->est);
 	free(w->wd);
-	free(w->s.row);
-	if (w->s.U != w->s.H)
-		free(w->s.U);
-	free(w->s.H);
-	free(w->s.t1);
-	free(w->s.t2);
-	free(w->s.lam);
-	free(w->s.dlam);
-	free(w->s.schur);
-	free(w->uk);
-	free(w->uj);
-	free(w->piv);
-	free(w->J);
-	free(w->res);
-	free(w->P);
-	free(w->dt);
-	free(w->dx);
+	sys_free(&w->s);
+	sys_free(&w->sw);
+	free(w->wcon);
 }
 
 /* The input's homogeneous columns (x w, y w, z w, w) and its energy. */
@@ -663,15 +636,12 @@ homogeneous(struct solve_work *w, const struct dm_curve *c,
 		r->energy_before = energy4(c, w->alpha, w->beta, w->Ph0, (size_t)n, 1);
 }
 
-/* The system matrix, first K (+ gamma M), and the rows B_k with their weights. */
+/* K (+ gamma M) into s->H, and the mean of its diagonal, the rows' scale. */
 static int
-system_rows(struct solve_work *w, const struct dm_curve *c,
-    const struct dm_stiffness *st, const struct solve_opts *o,
-    struct solve_report *r, struct dm_err *e)
+sys_stiffness(struct solve_work *w, struct sys *s, const struct dm_curve *c,
+    const struct dm_stiffness *st, const struct solve_opts *o, struct dm_err *e)
 {
-	double ders[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)];
-	struct sys *s = &w->s;
-	int n = w->n, p = w->p, i, j, k;
+	int n = w->n, p = w->p, i;
 	size_t len = (size_t)n * (size_t)(p + 1);
 
 	if (st != NULL)
@@ -686,23 +656,114 @@ system_rows(struct solve_work *w, const struct dm_curve *c,
 	for (i = 0; i < n; i++)
 		w->md += s->H[(size_t)i * (p + 1)];
 	w->md /= n;
-	for (k = 0; k < w->m; k++) {
-		struct row *b = &s->row[k];
-		int sp = find_span(n, p, r->con[k].t, c->U), ord = r->con[k].order;
-
-		basis_ders(sp, r->con[k].t, p, ord, c->U, ders);
-		b->first = sp - p;
-		b->norm2 = 0;
-		for (j = 0; j <= p; j++) {
-			b->v[j] = ders[ord * (p + 1) + j];
-			b->norm2 += b->v[j] * b->v[j];
-		}
-		b->rho = w->md / b->norm2;
-		b->a = o->penalty > 0 ? o->penalty : DM_PENALTY * b->rho;
-		if (b->a > r->penalty_max)
-			r->penalty_max = b->a;
-	}
 	return 0;
+}
+
+/*
+ * Row b for constraint q: C^(k)(T) = sum_j v_j P^h_first+j.  Without g,
+ * v_j = N^(k)_j(T), the k-th derivative of the homogeneous curve (all a
+ * B-spline needs, and a rational point's B P^h = W X).  With g, the
+ * derivatives g^(i) = (1/w)^(i) at T of a rational curve whose weights are
+ * known, C = (1/w) P^h and Leibniz's rule make the Cartesian derivative
+ * itself linear in P^h:
+ *	v_j = sum_i binom(k, i) g^(k-i)(T) N^(i)_j(T).
+ * Its weight follows: rho scaled to K, a the penalty.
+ */
+static void
+set_row(const struct solve_work *w, struct row *b, const struct dm_curve *c,
+    const struct solve_con *q, const double *g, const struct solve_opts *o,
+    struct solve_report *r)
+{
+	double ders[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)], bc;
+	int p = w->p, sp = find_span(w->n, p, q->t, c->U), k = q->order, i, j;
+
+	basis_ders(sp, q->t, p, k, c->U, ders);
+	b->first = sp - p;
+	b->norm2 = 0;
+	for (j = 0; j <= p; j++) {
+		b->v[j] = ders[k * (p + 1) + j];
+		if (g != NULL) {
+			b->v[j] *= g[0];
+			/* bc = binom(k, i), built up along i. */
+			for (i = 0, bc = 1; i < k; bc = bc * (k - i) / (i + 1), i++)
+				b->v[j] += bc * g[k - i] * ders[i * (p + 1) + j];
+		}
+		b->norm2 += b->v[j] * b->v[j];
+	}
+	b->rho = w->md / b->norm2;
+	b->a = o->penalty > 0 ? o->penalty : DM_PENALTY * b->rho;
+	if (b->a > r->penalty_max)
+		r->penalty_max = b->a;
+}
+
+/* The system matrix, first K (+ gamma M), and the rows B_k with their weights. */
+static int
+system_rows(struct solve_work *w, const struct dm_curve *c,
+    const struct dm_stiffness *st, const struct solve_opts *o,
+    struct solve_report *r, struct dm_err *e)
+{
+	int k;
+
+	if (sys_stiffness(w, &w->s, c, st, o, e) < 0)
+		return -1;
+	for (k = 0; k < w->m; k++)
+		set_row(w, &w->s.row[k], c, &r->con[k], NULL, o, r);
+	return 0;
+}
+
+/*
+ * A split case's two systems: the weight system sw, K with the rows of the
+ * point-type constraints only (wcon), ready to solve; and K in s, whose
+ * rows (set_row with the weights) wait for the weights.
+ */
+static int
+split_rows(struct solve_work *w, const struct dm_curve *c,
+    const struct dm_stiffness *st, const struct solve_opts *o,
+    struct solve_report *r, struct dm_err *e)
+{
+	int k, l = 0;
+
+	if (sys_stiffness(w, &w->s, c, st, o, e) < 0)
+		return -1;
+	memcpy(w->sw.H, w->s.H, (size_t)w->n * (size_t)(w->p + 1) * sizeof *w->sw.H);
+	for (k = 0; k < w->m; k++)
+		if (r->con[k].order == 0) {
+			w->wcon[l] = r->con[k];
+			set_row(w, &w->sw.row[l++], c, &r->con[k], NULL, o, r);
+		}
+	return 0;
+}
+
+/*
+ * The derivatives of g = 1/w at each constraint from those of w (wd),
+ * by w g = 1 and Leibniz: g^(k) = -(1/w) sum_{i=1..k} binom(k, i) w^(i)
+ * g^(k-i); then the x, y, z rows of s, each times w(T) with its target
+ * (solve_xyz), so that the condition weighs against the 4D energy as a
+ * point's B P^h = W X does: equal weights then give the B-spline's
+ * curve in penalty mode too, not only to the penalty's accuracy.
+ */
+static void
+rational_rows(struct solve_work *w, const struct dm_curve *c,
+    const struct solve_opts *o, struct solve_report *r)
+{
+	double g[DM_MAXDEG + 1], bc;
+	int k, j, i;
+
+	for (k = 0; k < w->m; k++) {
+		const double *wk = w->wd + (size_t)k * (DM_MAXDEG + 1);
+
+		g[0] = 1 / wk[0];
+		for (j = 1; j <= r->con[k].order; j++) {
+			g[j] = 0;
+			for (i = 1, bc = j; i <= j; bc = bc * (j - i) / (i + 1), i++)
+				g[j] -= bc * wk[i] * g[j - i];
+			g[j] *= g[0];
+		}
+		/* w(T) times the row (and the target): scaled as B P^h = W X is */
+		for (j = 0; j <= r->con[k].order; j++)
+			g[j] *= wk[0];
+		set_row(w, &w->s.row[k], c, &r->con[k], g, o, r);
+	}
 }
 
 /*
@@ -723,12 +784,11 @@ system_rows(struct solve_work *w, const struct dm_curve *c,
  * 3.8e3, with 12 constraints on 40 control points).
  */
 static int
-guard(struct solve_work *w, const struct dm_curve *c, const struct solve_opts *o,
-    struct solve_report *r, struct dm_err *e)
+guard(struct solve_work *w, struct sys *s, const struct dm_curve *c,
+    const struct solve_opts *o, struct solve_report *r, struct dm_err *e)
 {
-	struct sys *s = &w->s;
-	int n = w->n, p = w->p, m = w->m, i, k;
-	double hnorm;
+	int n = w->n, p = w->p, m = s->m, i, k;
+	double hnorm, cond;
 
 	add_rows(s, 0);
 	hnorm = band_norm1(n, p, s->H);
@@ -754,10 +814,12 @@ guard(struct solve_work *w, const struct dm_curve *c, const struct solve_opts *o
 			    r->penalty_max, i);
 		}
 	}
-	/* Ph (3 n at least) is free until the coordinates are solved. */
-	r->cond = hnorm * band_inv_norm1(n, p, s->U, w->Ph);
-	if (r->cond > DM_MAXCOND)
-		return cond_error(c, r->cond, e);
+	/* Ph's first 3 n are free until x, y and z are solved. */
+	cond = hnorm * band_inv_norm1(n, p, s->U, w->Ph);
+	if (cond > r->cond)
+		r->cond = cond;
+	if (cond > DM_MAXCOND)
+		return cond_error(c, cond, e);
 	return 0;
 }
 
@@ -793,24 +855,23 @@ weight_error(const struct dm_curve *c, const struct solve_report *r, int i,
 		if (r->con[k].order == 0)
 			used += (size_t)snprintf(list + used, sizeof list - used, "%s%.7g",
 			    used ? ", " : "", r->con[k].w);
-	for (k = 0; k < m && r->con[k].order == 0; k++)
-		;
 	return dm_errc(e, DM_ENUMERIC, c->file, c->line,
-	    "weight of control point %d comes out %.3g <= 0: the constraint weights (%s)%s are too far apart",
-	    i, wi, list, k < m ? " with w' kept at the derivative constraints" : "");
+	    "weight of control point %d comes out %.3g <= 0: the constraint weights (%s) are too far apart",
+	    i, wi, list);
 }
 
 /*
- * The weight equation first (paper eq. 34): B_k w = W for a point
- * constraint; a derivative constraint keeps w's derivative as it is
- * (so all four coordinates share the rows and the factorisation).
- * Then w and its derivatives at each constraint, for the x, y, z targets.
+ * The weight equation first (paper eq. 34): B_k w = W for each point-type
+ * constraint, with the system s whose m rows are those constraints (con):
+ * derivative constraints hold in 3D and say nothing of the weights.  Then
+ * w and its derivatives at every constraint, for the x, y, z rows.
  */
 static int
-solve_weight(struct solve_work *w, const struct dm_curve *c,
-    const struct solve_opts *o, const struct solve_report *r, struct dm_err *e)
+solve_weight(struct solve_work *w, struct sys *s, const struct solve_con *con,
+    int m, const struct dm_curve *c, const struct solve_opts *o,
+    const struct solve_report *r, struct dm_err *e)
 {
-	int n = w->n, p = w->p, m = w->m, i, j, k;
+	int n = w->n, p = w->p, i, j, k;
 	double wbar = 0, *wc = w->Ph + 3 * (size_t)n;
 
 	/*
@@ -819,22 +880,18 @@ solve_weight(struct solve_work *w, const struct dm_curve *c,
 	 * equal constraint weights give equal control weights exactly,
 	 * not to the penalty system's rounding.
 	 */
-	for (k = 0; k < m && !o->rest; k++)
-		if (r->con[k].order == 0) {
-			wbar = r->con[k].w;
-			break;
-		}
+	if (m > 0 && !o->rest)
+		wbar = con[0].w;
 	for (k = 0; k < m; k++)
-		w->tgt[k] = r->con[k].order == 0 ? r->con[k].w - wbar :
-		    col_deriv(n, p, c->U, w->Ph0 + 3 * (size_t)n, r->con[k].t, r->con[k].order);
-	coord(&w->s, NULL, w->tgt, o->rest ? w->Ph0 + 3 * (size_t)n : NULL, w->tt,
+		w->tgt[k] = con[k].w - wbar;
+	coord(s, NULL, w->tgt, o->rest ? w->Ph0 + 3 * (size_t)n : NULL, w->tt,
 	    column(w->D, n, 3), wc, 1);
 	for (i = 0; i < n; i++)
 		wc[i] += wbar;
 	for (i = 0; i < n; i++)
 		if (!(wc[i] > 0))
 			return weight_error(c, r, i, wc[i], e);
-	for (k = 0; k < m; k++)
+	for (k = 0; k < r->ncon; k++)
 		for (j = 0; j <= r->con[k].order; j++)
 			w->wd[(size_t)k * (DM_MAXDEG + 1) + j] =
 			    col_deriv(n, p, c->U, wc, r->con[k].t, j);
@@ -842,206 +899,24 @@ solve_weight(struct solve_work *w, const struct dm_curve *c,
 }
 
 /*
- * The unknown lower derivatives (uk, uj: constraint and order) and the
- * factored I - J of the Newton iteration: column b of J is the change of
- * every unknown C^(j)(T) when guess b grows by 1, from the linear operator
- * alone (no forces, no targets but guess b's share, binom(k, j) w^(k-j),
- * of its constraint's target), evaluated with the weights w fixed.
- */
-static int
-newton_jacobian(struct solve_work *w, const struct dm_curve *c,
-    const struct solve_report *r, struct dm_err *e)
-{
-	double ders[3 * (DM_MAXDEG + 1)], *wc = w->Ph + 3 * (size_t)w->n;
-	int n = w->n, nu = w->nu, *uk = w->uk, *uj = w->uj, k, j, a, b, i;
-	struct dm_curve tmp;
-
-	for (a = 0, k = 0; k < r->ncon; k++)
-		for (j = 0; j < r->con[k].order; j++)
-			if (known_at(r, k, j) < 0) {
-				uk[a] = k;
-				uj[a++] = j;
-			}
-	tmp = *c;
-	tmp.P = w->P;
-	for (b = 0; b < nu; b++) {
-		int ord = r->con[uk[b]].order;
-		double bc = 1;
-
-		for (j = 0; j < uj[b]; j++)
-			bc = bc * (ord - j) / (j + 1);
-		w->dt[uk[b]] = bc * w->wd[(size_t)uk[b] * (DM_MAXDEG + 1) + ord - uj[b]];
-		sys_solve(&w->s, NULL, w->dt, w->dx, 1);
-		w->dt[uk[b]] = 0;
-		/* x = dx / w, y = z = 0: C - C_old as a curve, w fixed. */
-		for (i = 0; i < n; i++) {
-			w->P[4 * (size_t)i] = w->dx[i] / wc[i];
-			w->P[4 * (size_t)i + 3] = wc[i];
-		}
-		for (a = 0; a < nu; a++) {
-			curve_derivs(&tmp, r->con[uk[a]].t, uj[a], ders);
-			w->J[a * nu + b] = (a == b) - ders[3 * uj[a]];
-		}
-	}
-	if (dense_lu_factor(w->J, nu, w->piv) < 0) {
-		const struct dm_record *x = r->con[uk[0]].rec;
-
-		return dm_errc(e, DM_ENUMERIC, x->file, x->line,
-		    "rational derivative constraints cannot be met with these weights (the newton matrix is singular): add a point constraint at t = %g",
-		    r->con[uk[0]].t);
-	}
-	return 0;
-}
-
-/*
- * The iteration's start: every guess from the input curve, the size its
- * convergence is measured against, and (with unknowns) J.
- */
-static int
-newton_start(struct solve_work *w, const struct dm_curve *c,
-    const struct solve_report *r, double *scale, struct dm_err *e)
-{
-	double ders[3 * (DM_MAXDEG + 1)];
-	int k;
-
-	for (k = 0; w->rational && k < w->m; k++)
-		if (r->con[k].order > 0) {
-			curve_derivs(c, r->con[k].t, r->con[k].order, ders);
-			memcpy(w->est + (size_t)k * 3 * (DM_MAXDEG + 1), ders,
-			    3 * (size_t)r->con[k].order * sizeof *w->est);
-		}
-	*scale = w->nu > 0 ? max_abs_xyz(c->P, w->n, 0) : 1;
-	if (*scale <= 0)
-		*scale = 1;
-	if (w->nu > MAXUNKNOWN)
-		return dm_errc(e, DM_ELIMIT, c->file, c->line,
-		    "%d lower derivatives of rational derivative constraints are unknown (at most %d): add point constraints at their parameters",
-		    w->nu, MAXUNKNOWN);
-	return w->nu > 0 ? newton_jacobian(w, c, r, e) : 0;
-}
-
-/*
- * The x, y, z targets from the current guesses.  A point constraint is
- * B P^h = X W (eq. 34).  A derivative constraint C^(k)(T) = V holds in 3D
- * when
- *	(w C)^(k) = sum_j binom(k, j) w^(k-j) C^(j) = B_k P^h,
- * linear once w is known and the lower derivatives C^(j)(T), j < k, are:
- * from a constraint of order j at the same T when there is one, from the
- * guess est otherwise.  For a non-rational curve w = 1 and the target is V
- * itself.
+ * x, y, z, all three in one pass of each banded solve.  The targets: a
+ * B-spline's X; a rational curve's W X for a point when its rows are the
+ * homogeneous ones (B P^h = W X, eq. 34); w(T) X when they are the
+ * Cartesian rows of a split case, times w(T) (rational_rows).
  */
 static void
-xyz_targets(struct solve_work *w, const struct solve_report *r)
+solve_xyz(struct solve_work *w, const struct solve_opts *o, const struct solve_report *r)
 {
-	int m = w->m, cc, k, j, l;
-	double bc;
+	int m = w->m, cc, k;
 
 	for (cc = 0; cc < 3; cc++)
 		for (k = 0; k < m; k++) {
 			const struct solve_con *q = &r->con[k];
-			const double *wk = w->wd + (size_t)k * (DM_MAXDEG + 1);
-			double *tk = &w->tgt[(size_t)cc * m + k];
 
-			if (!w->rational) {
-				*tk = q->x[cc];
-				continue;
-			}
-			if (q->order == 0) {
-				*tk = q->w * q->x[cc];
-				continue;
-			}
-			*tk = wk[0] * q->x[cc];
-			/* bc = binom(order, j), built up along j. */
-			for (j = 0, bc = 1; j < q->order; bc = bc * (q->order - j) / (j + 1), j++) {
-				l = known_at(r, k, j);
-				*tk += bc * wk[q->order - j] * (l >= 0 ? r->con[l].x[cc] :
-				    w->est[((size_t)k * (DM_MAXDEG + 1) + j) * 3 + cc]);
-			}
+			w->tgt[(size_t)cc * m + k] = !w->rational ? q->x[cc] :
+			    (w->split ? w->wd[(size_t)k * (DM_MAXDEG + 1)] : q->w) * q->x[cc];
 		}
-}
-
-/*
- * res = F(est) - est: the lower derivatives of the curve just solved less
- * the guesses they were solved with; returns the largest |res|.  Leaves
- * that curve's control points in P.
- */
-static double
-newton_residual(struct solve_work *w, const struct dm_curve *c,
-    const struct solve_report *r)
-{
-	double ders[3 * (DM_MAXDEG + 1)], change = 0;
-	int nu = w->nu, i, cc;
-	struct dm_curve tmp;
-
-	to_cartesian(w->n, w->Ph, w->rational, NULL, w->P);
-	tmp = *c;
-	tmp.P = w->P;
-	for (i = 0; i < nu; i++) {
-		double *ek = w->est + ((size_t)w->uk[i] * (DM_MAXDEG + 1) + w->uj[i]) * 3;
-		double *rs = w->res + i;
-
-		curve_derivs(&tmp, r->con[w->uk[i]].t, w->uj[i], ders);
-		for (cc = 0; cc < 3; cc++) {
-			rs[(size_t)cc * nu] = ders[3 * w->uj[i] + cc] - ek[cc];
-			if (fabs(rs[(size_t)cc * nu]) > change)
-				change = fabs(rs[(size_t)cc * nu]);
-		}
-	}
-	return change;
-}
-
-/*
- * x, y, z, all three in one pass of each banded solve.  The lower
- * derivatives a rational derivative constraint needs and no constraint
- * gives ("unknowns") start from the input curve and are found by Newton's
- * iteration on est = F(est), F the lower derivatives of the curve solved
- * with est.  F is affine (w is fixed), so its Jacobian J, probed once
- * with one banded solve per unknown, makes the first step exact up to
- * rounding and the second a check.
- */
-static int
-solve_xyz(struct solve_work *w, const struct dm_curve *c,
-    const struct solve_opts *o, struct solve_report *r, struct dm_err *e)
-{
-	double scale, prev, change;
-	int nu = w->nu, iter, cc, i;
-
-	if (newton_start(w, c, r, &scale, e) < 0)
-		return -1;
-	for (iter = 0, prev = HUGE_VAL;; iter++) {
-		xyz_targets(w, r);
-		coord(&w->s, w->f, w->tgt, o->rest ? w->Ph0 : NULL, w->tt, w->D, w->Ph, 3);
-		r->iterations = iter + 1;
-		if (nu == 0)
-			return 0;
-		change = newton_residual(w, c, r);
-		/*
-		 * Converged: the guess reproduces itself to rounding, measured
-		 * against the larger of the old and the new curve.  The penalty
-		 * system's rounding, about 1e-9 of the curve's size, is a floor
-		 * there: a step that no longer halves the residual below 1e-6 of
-		 * the size has reached it.
-		 */
-		scale = max_abs_xyz(w->P, w->n, scale);
-		if (change <= 1e-13 * scale || (!o->exact && change <= 1e-6 * scale &&
-		    change > prev / 2))
-			return 0;
-		prev = change;
-		if (iter + 1 >= MAXITER) {
-			const struct dm_record *x = r->con[w->uk[0]].rec;
-
-			return dm_errc(e, DM_ENUMERIC, x->file, x->line,
-			    "rational derivative constraint did not converge in %d newton steps (residual %.3g): add a point constraint at t = %g",
-			    MAXITER, change, r->con[w->uk[0]].t);
-		}
-		/* Newton: est += (I - J)^-1 res, per coordinate (J is the same). */
-		for (cc = 0; cc < 3; cc++) {
-			dense_lu_solve(w->J, w->piv, nu, w->res + (size_t)cc * nu);
-			for (i = 0; i < nu; i++)
-				w->est[((size_t)w->uk[i] * (DM_MAXDEG + 1) + w->uj[i]) * 3 + cc] +=
-				    w->res[(size_t)cc * nu + i];
-		}
-	}
+	coord(&w->s, w->f, w->tgt, o->rest ? w->Ph0 : NULL, w->tt, w->D, w->Ph, 3);
 }
 
 /* A solution beyond a double: say which target asked for it. */
@@ -1117,14 +992,23 @@ solve_curve(struct dm_curve *c, const struct dm_stiffness *st,
 		work_free(&w);
 		return 0;
 	}
-	if (system_rows(&w, c, st, o, r, e) < 0 ||
-	    guard(&w, c, o, r, e) < 0 ||
-	    (o->exact && schur_build(&w.s, r->con, e) < 0))
+	if (w.split) {
+		/* the weights from the point-type constraints, then x, y, z in 3D */
+		if (split_rows(&w, c, st, o, r, e) < 0 || guard(&w, &w.sw, c, o, r, e) < 0 ||
+		    (o->exact && schur_build(&w.sw, w.wcon, e) < 0) ||
+		    solve_weight(&w, &w.sw, w.wcon, w.mw, c, o, r, e) < 0)
+			goto fail;
+		rational_rows(&w, c, o, r);
+		if (guard(&w, &w.s, c, o, r, e) < 0 ||
+		    (o->exact && schur_build(&w.s, r->con, e) < 0))
+			goto fail;
+	} else if (system_rows(&w, c, st, o, r, e) < 0 || guard(&w, &w.s, c, o, r, e) < 0 ||
+	    (o->exact && schur_build(&w.s, r->con, e) < 0) ||
+	    (w.rational && solve_weight(&w, &w.s, r->con, w.m, c, o, r, e) < 0))
 		goto fail;
 	add_forces(&w, c, r);
-	if ((w.rational && solve_weight(&w, c, o, r, e) < 0) ||
-	    solve_xyz(&w, c, o, r, e) < 0 ||
-	    overflow_check(&w, c, r, e) < 0)
+	solve_xyz(&w, o, r);
+	if (overflow_check(&w, c, r, e) < 0)
 		goto fail;
 	commit(&w, c, o, r);
 	work_free(&w);

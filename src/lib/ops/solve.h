@@ -19,6 +19,14 @@
  *
  * Each constraint row B_k holds the K-th derivative basis values at T:
  * p + 1 consecutive numbers, so B_k^T B_k stays inside the band.
+ *
+ * A rational curve's weights come from its point-type constraints alone
+ * (point, pin, drag, each with its weight W: B w = W, eq. 34).  With only
+ * those, x, y and z share w's rows (B P^h = W X).  A tangent or deriv
+ * constraint holds in 3D, C^(K)(T) = X, and once w is known that is linear
+ * in P^h too (Leibniz's rule on C = P^h / w): a row of p + 1 numbers like
+ * the others, in a second system for x, y and z with every constraint.
+ * No iteration either way.
  */
 #ifndef DM_SOLVE_H
 #define DM_SOLVE_H
@@ -77,7 +85,6 @@ struct solve_report {
 	double energy_after;	/* over x, y, z and (rational) w */
 	double cond;		/* condition estimate of the system */
 	double penalty_max;	/* largest penalty number used (penalty mode) */
-	int iterations;		/* of the rational derivative iteration */
 	int unchanged;		/* rest mode with nothing to do: the input */
 };
 
