@@ -105,8 +105,7 @@ check_params(struct params *pa, const struct dm_doc *doc, struct dm_err *e)
 			lo[1] = surface_vmin(&o->surface);
 			hi[1] = surface_vmax(&o->surface);
 			if (pa->np > 0)
-				return dm_errf(e, o->surface.file, o->surface.line,
-				    "-p projects onto curves, this is a surface");
+				continue;
 		}
 		for (k = 0; k < pa->nt; k++) {
 			if ((dim == 1) != (strchr(pa->tspec[k], ',') == NULL))
@@ -166,6 +165,18 @@ surface_row(struct dm_out *o, const struct dm_surface *s, double u, double v,
 	out_char(o, '\n');
 }
 
+/* A -p line: the parameters (1 or 2), the closest point, its distance. */
+static void
+proj_row(struct dm_out *o, const double *t, int dim, const double pt[3], double dist)
+{
+	out_nums(o, t, dim);
+	out_char(o, ' ');
+	out_nums(o, pt, 3);
+	out_char(o, ' ');
+	out_num(o, dist);
+	out_char(o, '\n');
+}
+
 static void
 eval_curve(struct dm_out *o, const struct dm_curve *c, const struct params *pa)
 {
@@ -176,12 +187,7 @@ eval_curve(struct dm_out *o, const struct dm_curve *c, const struct params *pa)
 		for (k = 0; k < pa->np; k++) {
 			double pt[3], dist, t = curve_invert(c, pa->proj[k], &dist);
 			curve_point(c, t, pt);
-			out_num(o, t);
-			out_char(o, ' ');
-			out_nums(o, pt, 3);
-			out_char(o, ' ');
-			out_num(o, dist);
-			out_char(o, '\n');
+			proj_row(o, &t, 1, pt, dist);
 		}
 		return;
 	}
@@ -202,6 +208,16 @@ eval_surface(struct dm_out *o, const struct dm_surface *s, const struct params *
 	long i, j;
 	int k;
 
+	if (pa->np > 0) {
+		for (k = 0; k < pa->np; k++) {
+			double pt[3], uv[2], dist;
+
+			surface_invert(s, pa->proj[k], &uv[0], &uv[1], &dist);
+			surface_point(s, uv[0], uv[1], pt);
+			proj_row(o, uv, 2, pt, dist);
+		}
+		return;
+	}
 	if (pa->nt > 0 || pa->file) {
 		for (k = 0; k < pa->nt; k++)
 			surface_row(o, s, pa->t[k][0], pa->t[k][1], pa);

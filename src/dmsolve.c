@@ -11,6 +11,7 @@
 
 #include "cli.h"
 #include "format.h"
+#include "num.h"
 #include "solve.h"
 #include "stiffness.h"
 
@@ -148,14 +149,14 @@ verbose(const struct dm_curve *c, const struct solve_report *r, int exact)
 	for (k = 0; k < r->ncon; k++) {
 		const struct solve_con *q = &r->con[k];
 
-		fprintf(stderr, "%s: %s:%ld: constraint %d (order %d at t = %.17g", prog,
-		    q->rec->file, q->rec->line, k + 1, q->order, q->t);
+		fprintf(stderr, "%s: %s:%ld: constraint %d (order %d at t = %s", prog,
+		    q->rec->file, q->rec->line, k + 1, q->order, num_text(q->t).s);
 		if (c->rational && q->order == 0)
-			fprintf(stderr, ", weight %.17g", q->w);
+			fprintf(stderr, ", weight %s", num_text(q->w).s);
 		fprintf(stderr, "): residual %.3e\n", q->resid);
 	}
-	fprintf(stderr, "%s: %s:%ld: energy before %.17g after %.17g", prog, c->file, c->line,
-	    r->energy_before, r->energy_after);
+	fprintf(stderr, "%s: %s:%ld: energy before %s after %s", prog, c->file, c->line,
+	    num_text(r->energy_before).s, num_text(r->energy_after).s);
 	if (r->unchanged)
 		fprintf(stderr, " (rest mode, nothing to do)\n");
 	else {

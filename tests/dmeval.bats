@@ -162,6 +162,24 @@ bad_curve() {
 	echo "$output" | max_within 'sqrt(($1 - 0.9)^2 + ($2 - 9)^2 + $3^2 + $4^2) + sqrt(($5 - 1)^2)' 1e-12
 }
 
+@test "dmeval -p on a surface: the cylinder's closest points, u v x y z distance" {
+	# the unit circle extruded by 2 in z: the closest point of (x, y, z)
+	# is at the circle's radius in the direction of (x, y), z clamped to
+	# [0, 2]; v = z / 2
+	"$BIN/dmextrude" -d 0,0,2 "$T/circle.dm" > "$T/cyl.dm"
+	run --separate-stderr "$BIN/dmeval" -p 2,0,1 -p 0,-0.5,1.5 -p 3,4,5 -p -0.6,0.8,-1 "$T/cyl.dm"
+	[ "$status" -eq 0 ]
+	[ "${#lines[@]}" -eq 4 ]
+	echo "$output" | awk '{ print NF }' | sort -u | grep -qx 6
+	[ "${lines[0]}" = "0 0.5 1 0 1 1" ]
+	echo "${lines[1]}" | max_within 'sqrt(($2 - 0.75)^2 + $3^2 + ($4 + 1)^2 + ($5 - 1.5)^2 + ($6 - 0.5)^2)' 1e-12
+	echo "${lines[2]}" | max_within 'sqrt(($2 - 1)^2 + ($3 - 0.6)^2 + ($4 - 0.8)^2 + ($5 - 2)^2 + ($6 - sqrt(16 + 9))^2)' 1e-12
+	echo "${lines[3]}" | max_within 'sqrt($2^2 + ($3 + 0.6)^2 + ($4 - 0.8)^2 + $5^2 + ($6 - 1)^2)' 1e-12
+	# the parameters give the point printed
+	u=$(echo "${lines[2]}" | cut -d' ' -f1)
+	[ "$("$BIN/dmeval" -t "$u,1" "$T/cyl.dm")" = "$(echo "${lines[2]}" | cut -d' ' -f3-5)" ]
+}
+
 @test "dmeval -n NU,NV: a surface grid, one row per u, v along the row, blank lines between rows" {
 	run --separate-stderr "$BIN/dmeval" -n 3,4 -u "$T/patch.dm"
 	[ "$status" -eq 0 ]
@@ -341,9 +359,9 @@ bad_curve() {
 	expect_bad_input "dmeval: $T/none.dm: " "" "$BIN/dmeval" "$T/none.dm"
 }
 
-@test "bad input: -p on a surface, -t U,V on a curve" {
-	expect_bad_input "dmeval: $T/patch.dm:1: " "curve" "$BIN/dmeval" -p 1,1,1 "$T/patch.dm"
+@test "bad input: -t U,V on a curve, -t T on a surface" {
 	expect_bad_input "dmeval: " "-t" "$BIN/dmeval" -t 0.5,0.5 "$T/bezier.dm"
+	expect_bad_input "dmeval: " "-t" "$BIN/dmeval" -t 0.5 "$T/patch.dm"
 }
 
 @test "usage errors exit 2 with nothing on stdout" {
@@ -360,4 +378,12 @@ bad_curve() {
 	expect_usage "$BIN/dmeval" "$T/circle.dm" "$T/bezier.dm"
 	expect_usage "$BIN/dmeval" -p 2,0,0 -t 0.5 "$T/circle.dm"
 	expect_usage "$BIN/dmeval" -n
+}
+
+@test "diagnostics print numbers as dm(5) writes them: shortest round-trip" {
+	printf 'curve\ndegree 1\nknots 0 0 0.3 0.2 1 1\ncp 0 0 0\ncp 1 0 0\ncp 2 0 0\ncp 3 0 0\nend\n' > "$T/k.dm"
+	expect_bad_input "dmeval: $T/k.dm:1: " "knot 2 is 0.3, knot 3 is 0.2" "$BIN/dmeval" "$T/k.dm"
+	printf 'curve\ndegree 2\nknots 0 0 0 0.1 0.1 0.1 1 1 1\ncp 0 0 0\ncp 1 0 0\ncp 2 0 0\ncp 3 0 0\ncp 4 0 0\ncp 5 0 0\nend\n' > "$T/k2.dm"
+	expect_bad_input "dmeval: $T/k2.dm:1: " "interior knot 0.1 has" "$BIN/dmeval" "$T/k2.dm"
+	expect_bad_input "dmrevolve: " "angle 360.0001 is outside" "$BIN/dmrevolve" -t 360.0001 "$T/circle.dm"
 }

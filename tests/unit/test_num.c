@@ -34,10 +34,12 @@
 /* The same code without unsigned __int128, under other names. */
 #define num_format num_format_portable
 #define num_parse num_parse_portable
+#define num_text num_text_portable
 #define NUM_PORTABLE 1
 #include "num.c"
 #undef num_format
 #undef num_parse
+#undef num_text
 
 /* splitmix64: raw 64-bit patterns, the same on every machine. */
 static uint64_t t_state = 0x243f6a8885a308d3ULL;

@@ -646,3 +646,12 @@ num_parse(const char *s, size_t len, double *x)
 	}
 	return parse_slow(s, &sc, x);
 }
+
+struct num_buf
+num_text(double x)
+{
+	struct num_buf t;
+
+	num_format(t.s, x);
+	return t;
+}

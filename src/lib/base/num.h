@@ -29,6 +29,16 @@
  */
 int num_format(char *buf, double x);
 
+/*
+ * x as num_format writes it, for messages: "knot %s", num_text(x).s.  The
+ * text lives in the returned value, which C11 keeps until the end of the
+ * full expression (6.2.4): enough for one printf-like call.  O(1).
+ */
+struct num_buf {
+	char s[NUM_MAXLEN + 1];
+};
+struct num_buf num_text(double x);
+
 enum { NUM_OK = 0, NUM_SYNTAX = -1, NUM_RANGE = -2 };
 
 /*

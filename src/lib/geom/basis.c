@@ -6,6 +6,7 @@
 
 #include "basis.h"
 #include "dmlimits.h"
+#include "num.h"
 
 int
 knots_check(int n, int p, const double *U, struct dm_err *e,
@@ -16,20 +17,20 @@ knots_check(int n, int p, const double *U, struct dm_err *e,
 	for (i = 0; i < m; i++) {
 		if (U[i + 1] < U[i])
 			return dm_errf(e, file, line,
-			    "knots decrease: knot %d is %.17g, knot %d is %.17g",
-			    i, U[i], i + 1, U[i + 1]);
+			    "knots decrease: knot %d is %s, knot %d is %s",
+			    i, num_text(U[i]).s, i + 1, num_text(U[i + 1]).s);
 	}
 	if (!(U[p] < U[n]))
 		return dm_errf(e, file, line,
-		    "empty domain: knots %d and %d are both %.17g", p, n, U[p]);
+		    "empty domain: knots %d and %d are both %s", p, n, num_text(U[p]).s);
 	/*
 	 * A2.2 and A2.3 divide by differences of knots: one that overflows
 	 * (knots from -1e308 to 1e308) makes every basis value nan.
 	 */
 	if (!isfinite(U[m] - U[0]))
 		return dm_errf(e, file, line,
-		    "knots span %.17g to %.17g, a length above the largest double",
-		    U[0], U[m]);
+		    "knots span %s to %s, a length above the largest double",
+		    num_text(U[0]).s, num_text(U[m]).s);
 	for (i = 0; i <= m; i = j) {
 		int mult, interior;
 
@@ -40,12 +41,12 @@ knots_check(int n, int p, const double *U, struct dm_err *e,
 		interior = U[i] > U[p] && U[i] < U[n];
 		if (interior && mult > p)
 			return dm_errf(e, file, line,
-			    "interior knot %.17g has multiplicity %d, above the degree %d",
-			    U[i], mult, p);
+			    "interior knot %s has multiplicity %d, above the degree %d",
+			    num_text(U[i]).s, mult, p);
 		if (mult > p + 1)
 			return dm_errf(e, file, line,
-			    "knot %.17g has multiplicity %d, above degree + 1 = %d",
-			    U[i], mult, p + 1);
+			    "knot %s has multiplicity %d, above degree + 1 = %d",
+			    num_text(U[i]).s, mult, p + 1);
 	}
 	return 0;
 }

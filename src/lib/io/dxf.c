@@ -18,6 +18,7 @@
 #include "curve.h"
 #include "dxf.h"
 #include "mem.h"
+#include "num.h"
 #include "sample.h"
 #include "surface.h"
 
@@ -129,8 +130,8 @@ sample_curve(const struct dm_curve *c, const struct dxf_opts *opt,
 	 */
 	if (opt->tol > 0 && opt->tol < 1e-10 * curve_size(c))
 		return dm_errf(e, NULL, 0,
-		    "-e %g is below 1e-10 of the curve's size %g: use a larger tolerance",
-		    opt->tol, curve_size(c));
+		    "-e %s is below 1e-10 of the curve's size %s: use a larger tolerance",
+		    num_text(opt->tol).s, num_text(curve_size(c)).s);
 	if (span_check(c->U, c->n, c->p, so.per, *b->budget, e) < 0)
 		return -1;
 	b->e = e;

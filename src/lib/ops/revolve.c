@@ -14,6 +14,7 @@
  */
 #include <math.h>
 
+#include "num.h"
 #include "revolve.h"
 #include "sweep.h"
 
@@ -59,7 +60,7 @@ revolve_check(const double o[3], const double d[3], double degrees,
 		    "axis direction has zero length (or one too small or large to normalise)");
 	if (!(degrees > 0 && degrees <= 360))
 		return dm_errf(e, NULL, 0,
-		    "angle %.17g is outside (0, 360] degrees", degrees);
+		    "angle %s is outside (0, 360] degrees", num_text(degrees).s);
 	return 0;
 }
 

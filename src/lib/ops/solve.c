@@ -15,6 +15,7 @@
 #include "dmlimits.h"
 #include "invert.h"
 #include "mem.h"
+#include "num.h"
 #include "solve.h"
 #include "stiffness.h"
 
@@ -437,8 +438,9 @@ stiffness_used(const struct dm_curve *c, const struct dm_stiffness *st,
 			    st->n, st->p, c->n, c->p);
 		if ((o->alpha_set && st->alpha != *alpha) || (o->beta_set && st->beta != *beta))
 			return dm_errf(e, st->file, st->line,
-			    "stiffness block has alpha %g beta %g, not the -a/-b asked for (%g, %g)",
-			    st->alpha, st->beta, *alpha, *beta);
+			    "stiffness block has alpha %s beta %s, not the -a/-b asked for (%s, %s)",
+			    num_text(st->alpha).s, num_text(st->beta).s, num_text(*alpha).s,
+			    num_text(*beta).s);
 		*alpha = st->alpha;
 		*beta = st->beta;
 	}
@@ -810,8 +812,8 @@ guard(struct solve_work *w, struct sys *s, const struct dm_curve *c,
 			if (k == m)
 				return singular_error(c, i, e);
 			return dm_errc(e, DM_ENUMERIC, c->file, c->line,
-			    "system cannot be solved accurately: the penalty %g swamps the stiffness near control point %d; use a smaller penalty (-k) or exact mode (-x)",
-			    r->penalty_max, i);
+			    "system cannot be solved accurately: the penalty %s swamps the stiffness near control point %d; use a smaller penalty (-k) or exact mode (-x)",
+			    num_text(r->penalty_max).s, i);
 		}
 	}
 	/* Ph's first 3 n are free until x, y and z are solved. */
@@ -851,10 +853,10 @@ weight_error(const struct dm_curve *c, const struct solve_report *r, int i,
 	int k, m = r->ncon;
 
 	list[0] = '\0';
-	for (k = 0; k < m && used + 24 < sizeof list; k++)
+	for (k = 0; k < m && used + NUM_MAXLEN + 3 < sizeof list; k++)
 		if (r->con[k].order == 0)
-			used += (size_t)snprintf(list + used, sizeof list - used, "%s%.7g",
-			    used ? ", " : "", r->con[k].w);
+			used += (size_t)snprintf(list + used, sizeof list - used, "%s%s",
+			    used ? ", " : "", num_text(r->con[k].w).s);
 	return dm_errc(e, DM_ENUMERIC, c->file, c->line,
 	    "weight of control point %d comes out %.3g <= 0: the constraint weights (%s) are too far apart",
 	    i, wi, list);
