@@ -82,7 +82,10 @@ probe() {
 }
 
 @test "the dist tarball holds every tracked file and builds on its own" {
-	command -v git >/dev/null && git -C "$ROOT" rev-parse HEAD >/dev/null 2>&1 || skip "not a git checkout"
+	# only from a checkout's top: an unpacked tarball (make distcheck) may
+	# lie inside another repository's tree
+	command -v git >/dev/null || skip "git is not installed"
+	[ "$(git -C "$ROOT" rev-parse --show-toplevel 2>/dev/null)" = "$ROOT" ] || skip "not a git checkout"
 	run mk -C "$ROOT" -s dist B="$T/b"
 	[ "$status" -eq 0 ]
 	tarball=$(ls "$T"/b/dm-*.tar.gz)

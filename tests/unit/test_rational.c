@@ -257,6 +257,7 @@ kkt_case(void)
 		    worst1, nKa);
 		ok(bad2 == 0, "second order: 60 feasible steps all raise the energy (%d do not)", bad2);
 	}
+	solve_report_free(&rep);
 	curve_free(&c);
 
 	/* Penalty mode reaches the same curve, to the penalty's accuracy. */
