@@ -206,7 +206,7 @@ static void
 test_chol(void)
 {
 	static const int sizes[] = { 1, 3, 12, 40 };
-	double A[NMAX * NMAX], B[NMAX * NMAX], F[NMAX * NMAX], x[NMAX], b[NMAX], y[NMAX];
+	double A[NMAX * NMAX], B[NMAX * (NMAX + 2)], F[NMAX * NMAX], x[NMAX], b[NMAX], y[NMAX];
 	char what[200];
 	int s, n, i, j, k, bad;
 
