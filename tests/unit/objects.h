@@ -1,6 +1,6 @@
 /*
- * objects.h - curves and surfaces made in memory for the unit tests, from
- * their knots and control points.  Header-only (static functions, as
+ * objects.h - curves, surfaces and records made in memory for the unit
+ * tests, from their knots and control points.  Header-only (static functions, as
  * tap.h), so that a test program stays one file plus its headers.  A
  * failed allocation is a failed check and ends the program: nothing after
  * it could be trusted.
@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "curve.h"
+#include "doc.h"
 #include "surface.h"
 #include "tap.h"
 
@@ -80,6 +81,31 @@ make_surface(struct dm_surface *s, int nu, int nv, int p, int q, const double *U
 	memcpy(s->V, V, sizeof(double) * (size_t)(nv + q + 1));
 	memcpy(s->P, P, sizeof(double) * 4 * (size_t)(nu * nv));
 	s->rational = rational;
+}
+
+/*
+ * A constraint or force record of file "test", without a weight; lines
+ * count up from 100, so a message names which record it is about.
+ */
+#if defined(__GNUC__)
+__attribute__((unused))
+#endif
+static struct dm_record
+make_record(enum dm_rec_kind kind, int order, double t, double x, double y, double z)
+{
+	struct dm_record r;
+	static long line = 100;
+
+	memset(&r, 0, sizeof r);
+	r.kind = kind;
+	r.order = order;
+	r.t = t;
+	r.x[0] = x;
+	r.x[1] = y;
+	r.x[2] = z;
+	r.file = "test";
+	r.line = line++;
+	return r;
 }
 
 #endif

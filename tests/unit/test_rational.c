@@ -30,23 +30,12 @@
 
 static const double U8[NCP + DEG + 1] = {0, 0, 0, 0, 0.2, 0.4, 0.6, 0.8, 1, 1, 1, 1};
 
+/* r with the constraint weight W (a point, pin or drag of a rational curve). */
 static struct dm_record
-rec(enum dm_rec_kind kind, int order, double t, double x, double y, double z,
-    double w)
+weighted(struct dm_record r, double w)
 {
-	struct dm_record r;
-
-	memset(&r, 0, sizeof r);
-	r.kind = kind;
-	r.order = order;
-	r.t = t;
-	r.x[0] = x;
-	r.x[1] = y;
-	r.x[2] = z;
-	r.has_w = w > 0;
+	r.has_w = 1;
 	r.w = w;
-	r.file = "test";
-	r.line = 1;
 	return r;
 }
 
@@ -162,9 +151,9 @@ kkt_case(void)
 	for (i = 0; i < NCP; i++)
 		c.P[4 * i + 3] = w0[i];
 	c.rational = 1;
-	r[0] = rec(DM_REC_POINT, 0, 0.1, 0.5, 1, -1, 2);
-	r[1] = rec(DM_REC_TANGENT, 1, 0.55, 4, -3, 2, 0);
-	r[2] = rec(DM_REC_POINT, 0, 0.9, 6, 0.5, 1, 0);
+	r[0] = weighted(make_record(DM_REC_POINT, 0, 0.1, 0.5, 1, -1), 2);
+	r[1] = make_record(DM_REC_TANGENT, 1, 0.55, 4, -3, 2);
+	r[2] = make_record(DM_REC_POINT, 0, 0.9, 6, 0.5, 1);
 
 	/* weights: N(T) w = W at the two points (the second's W: w0(0.9)) */
 	dense_k(NCP, DEG, U8, Kd);
@@ -301,11 +290,11 @@ random_cases(void)
 		for (i = 0; i < n; i++)
 			c.P[4 * i + 3] = exp(rnd_in(log(0.1), log(10)));
 		c.rational = 1;
-		r[nr++] = rec(DM_REC_POINT, 0, 0, rnd_in(-5, 5), rnd_in(-5, 5), 0, 0);
-		r[nr++] = rec(DM_REC_POINT, 0, 1, rnd_in(-5, 5), rnd_in(-5, 5), 0, rnd_in(0.5, 2));
+		r[nr++] = make_record(DM_REC_POINT, 0, 0, rnd_in(-5, 5), rnd_in(-5, 5), 0);
+		r[nr++] = weighted(make_record(DM_REC_POINT, 0, 1, rnd_in(-5, 5), rnd_in(-5, 5), 0), rnd_in(0.5, 2));
 		for (K = 1; K <= 3; K++)
-			r[nr++] = rec(K == 1 ? DM_REC_TANGENT : DM_REC_DERIV, K, rnd_in(0.05, 0.95),
-			    rnd_in(-20, 20), rnd_in(-20, 20), rnd_in(-20, 20), 0);
+			r[nr++] = make_record(K == 1 ? DM_REC_TANGENT : DM_REC_DERIV, K, rnd_in(0.05, 0.95),
+			    rnd_in(-20, 20), rnd_in(-20, 20), rnd_in(-20, 20));
 		runs++;
 		if (solve(&c, r, nr, trial % 2, &rep) < 0) {
 			failed++;
@@ -352,9 +341,9 @@ equal_weights(void)
 		xyz[3 * i + 1] = cos(i);
 		xyz[3 * i + 2] = 0;
 	}
-	r[0] = rec(DM_REC_POINT, 0, 0, 0, 0, 0, 0);
-	r[1] = rec(DM_REC_TANGENT, 1, 0.35, 5, 5, 0, 0);
-	r[2] = rec(DM_REC_DERIV, 2, 0.7, 0, -40, 0, 0);
+	r[0] = make_record(DM_REC_POINT, 0, 0, 0, 0, 0);
+	r[1] = make_record(DM_REC_TANGENT, 1, 0.35, 5, 5, 0);
+	r[2] = make_record(DM_REC_DERIV, 2, 0.7, 0, -40, 0);
 	for (exact = 0; exact <= 1; exact++) {
 		make_curve_xyz(&b, NCP, DEG, U8, xyz);
 		make_curve_xyz(&c, NCP, DEG, U8, xyz);

@@ -15,6 +15,7 @@
 #include "solve.h"
 
 #include "brute.h"
+#include "objects.h"
 #include "tap.h"
 
 static const double U1[] = { 0, 0, 0, 0, 0.3, 0.7, 1, 1, 1, 1 };
@@ -34,24 +35,6 @@ mkcurve(struct dm_curve *c, int n, int p, const double *U, const double *xyz, co
 	c->rational = w != NULL;
 	c->file = "test";
 	c->line = 1;
-}
-
-static struct dm_record
-rec(enum dm_rec_kind kind, int order, double t, double x, double y, double z)
-{
-	struct dm_record r;
-	static long line = 100;
-
-	memset(&r, 0, sizeof r);
-	r.kind = kind;
-	r.order = order;
-	r.t = t;
-	r.x[0] = x;
-	r.x[1] = y;
-	r.x[2] = z;
-	r.file = "test";
-	r.line = line++;
-	return r;
 }
 
 static struct solve_opts
@@ -205,11 +188,11 @@ main(void)
 	int i;
 
 	/* Example 1: five point constraints. */
-	r[0] = rec(DM_REC_POINT, 0, 0, 0, 0, 0);
-	r[1] = rec(DM_REC_POINT, 0, 0.25, 1.5, 2.5, 0);
-	r[2] = rec(DM_REC_POINT, 0, 0.5, 4, 4, 0);
-	r[3] = rec(DM_REC_POINT, 0, 0.75, 7, 2, 0);
-	r[4] = rec(DM_REC_POINT, 0, 1, 8, 0, 0);
+	r[0] = make_record(DM_REC_POINT, 0, 0, 0, 0, 0);
+	r[1] = make_record(DM_REC_POINT, 0, 0.25, 1.5, 2.5, 0);
+	r[2] = make_record(DM_REC_POINT, 0, 0.5, 4, 4, 0);
+	r[3] = make_record(DM_REC_POINT, 0, 0.75, 7, 2, 0);
+	r[4] = make_record(DM_REC_POINT, 0, 1, 8, 0, 0);
 
 	/* Exact: constraints to 1e-12 relative, and the dense KKT agrees. */
 	mkcurve(&ex, 6, 3, U1, P1, NULL);
@@ -308,8 +291,8 @@ main(void)
 		double d = 0;
 		int j;
 
-		r[10] = rec(DM_REC_POINT, 0, 0, 1, 2, 3);
-		r[11] = rec(DM_REC_POINT, 0, 1, 5, -2, 7);
+		r[10] = make_record(DM_REC_POINT, 0, 0, 1, 2, 3);
+		r[11] = make_record(DM_REC_POINT, 0, 1, 5, -2, 7);
 		for (j = 0; j < 2; j++) {
 			d = 0;
 			mkcurve(&c, 5, 1, U, P, NULL);
@@ -344,7 +327,7 @@ main(void)
 		double pt[3];
 
 		curve_point(&ref, 0.4, pt);
-		r[12] = rec(DM_REC_POINT, 0, 0.4, pt[0], pt[1], pt[2]);
+		r[12] = make_record(DM_REC_POINT, 0, 0.4, pt[0], pt[1], pt[2]);
 		o.gamma = 0;
 		o.exact = 1;
 		i = run(&c, r + 12, 1, &o, &e);
@@ -364,9 +347,9 @@ main(void)
 			line[3 * i + 1] = line[3 * i + 2] = 0;
 		}
 		knots_clamped_uniform(9, 3, U);
-		r[0] = rec(DM_REC_POINT, 0, 0, 0, 0, 0);
-		r[1] = rec(DM_REC_POINT, 0, 1, 1, 0, 0);
-		r[2] = rec(DM_REC_FORCE, 0, 0.5, 0, -1, 0);
+		r[0] = make_record(DM_REC_POINT, 0, 0, 0, 0, 0);
+		r[1] = make_record(DM_REC_POINT, 0, 1, 1, 0, 0);
+		r[2] = make_record(DM_REC_FORCE, 0, 0.5, 0, -1, 0);
 		mkcurve(&c, 9, 3, U, line, NULL);
 		o = opts(0, 1);
 		o.exact = 1;
@@ -397,11 +380,11 @@ main(void)
 		static const double W[] = { 2.5, 2.5, 2.5, 2.5, 2.5, 2.5 };
 		int j;
 
-		r[0] = rec(DM_REC_POINT, 0, 0, 0, 0, 0);
-		r[1] = rec(DM_REC_POINT, 0, 0.25, 1.5, 2.5, 0);
-		r[2] = rec(DM_REC_POINT, 0, 0.5, 4, 4, 0);
-		r[3] = rec(DM_REC_TANGENT, 1, 0.75, 7, -2, 1);
-		r[4] = rec(DM_REC_POINT, 0, 1, 8, 0, 0);
+		r[0] = make_record(DM_REC_POINT, 0, 0, 0, 0, 0);
+		r[1] = make_record(DM_REC_POINT, 0, 0.25, 1.5, 2.5, 0);
+		r[2] = make_record(DM_REC_POINT, 0, 0.5, 4, 4, 0);
+		r[3] = make_record(DM_REC_TANGENT, 1, 0.75, 7, -2, 1);
+		r[4] = make_record(DM_REC_POINT, 0, 1, 8, 0, 0);
 		for (j = 0; j < 2; j++) {
 			double d = 0;
 			int rc;
@@ -443,11 +426,11 @@ main(void)
 		int ord[5] = { 0, 0, 0, 0, 0 }, cc;
 		double T[5], tg[5], wsol[6], x[6], d = 0;
 
-		r[0] = rec(DM_REC_POINT, 0, 0, 0, 0, 0);
-		r[1] = rec(DM_REC_POINT, 0, 0.25, 1.5, 2.5, 0);
-		r[2] = rec(DM_REC_POINT, 0, 0.5, 4, 4, 0);
-		r[3] = rec(DM_REC_POINT, 0, 0.75, 7, 2, 0);
-		r[4] = rec(DM_REC_POINT, 0, 1, 8, 0, 0);
+		r[0] = make_record(DM_REC_POINT, 0, 0, 0, 0, 0);
+		r[1] = make_record(DM_REC_POINT, 0, 0.25, 1.5, 2.5, 0);
+		r[2] = make_record(DM_REC_POINT, 0, 0.5, 4, 4, 0);
+		r[3] = make_record(DM_REC_POINT, 0, 0.75, 7, 2, 0);
+		r[4] = make_record(DM_REC_POINT, 0, 1, 8, 0, 0);
 		r[2].has_w = 1;
 		r[2].w = 1.4;
 		mkcurve(&c, 6, 3, U1, P1, W);
@@ -488,12 +471,12 @@ main(void)
 		static const double W[] = { 1, 3, 0.5, 2, 0.7, 1 };
 		int j;
 
-		r[0] = rec(DM_REC_POINT, 0, 0, 0, 0, 0);
-		r[1] = rec(DM_REC_TANGENT, 1, 0.3, 10, 10, 0);
-		r[2] = rec(DM_REC_POINT, 0, 0.6, 5, 3, 0);
-		r[3] = rec(DM_REC_TANGENT, 1, 0.6, 8, -3, 2);
-		r[4] = rec(DM_REC_POINT, 0, 1, 8, 0, 0);
-		r[5] = rec(DM_REC_DERIV, 2, 0.85, 0, -40, 0);
+		r[0] = make_record(DM_REC_POINT, 0, 0, 0, 0, 0);
+		r[1] = make_record(DM_REC_TANGENT, 1, 0.3, 10, 10, 0);
+		r[2] = make_record(DM_REC_POINT, 0, 0.6, 5, 3, 0);
+		r[3] = make_record(DM_REC_TANGENT, 1, 0.6, 8, -3, 2);
+		r[4] = make_record(DM_REC_POINT, 0, 1, 8, 0, 0);
+		r[5] = make_record(DM_REC_DERIV, 2, 0.85, 0, -40, 0);
 		for (j = 0; j < 2; j++) {
 			double scale = 10;
 
@@ -512,10 +495,10 @@ main(void)
 	{
 		static const double W[] = { 1, 1, 1, 1, 1, 1 };
 
-		r[0] = rec(DM_REC_POINT, 0, 0, 0, 0, 0);
-		r[1] = rec(DM_REC_POINT, 0, 0.3, 1.5, 2.5, 0);
-		r[2] = rec(DM_REC_POINT, 0, 0.4, 4, 4, 0);
-		r[3] = rec(DM_REC_POINT, 0, 1, 8, 0, 0);
+		r[0] = make_record(DM_REC_POINT, 0, 0, 0, 0, 0);
+		r[1] = make_record(DM_REC_POINT, 0, 0.3, 1.5, 2.5, 0);
+		r[2] = make_record(DM_REC_POINT, 0, 0.4, 4, 4, 0);
+		r[3] = make_record(DM_REC_POINT, 0, 1, 8, 0, 0);
 		r[1].has_w = 1;
 		r[1].w = 1;
 		r[2].has_w = 1;
@@ -544,8 +527,8 @@ main(void)
 
 		for (j = 0; j < 3; j++) {
 			mkcurve(&c, 6, 3, U1, P1, NULL);
-			r[0] = rec(DM_REC_POINT, 0, 0.5, 0, 0, 0);
-			r[1] = rec(DM_REC_POINT, 0, 0.5, 1, 0, 0);
+			r[0] = make_record(DM_REC_POINT, 0, 0.5, 0, 0, 0);
+			r[1] = make_record(DM_REC_POINT, 0, 0.5, 1, 0, 0);
 			o = opts(bad[j].al, bad[j].be);
 			o.exact = bad[j].exact;
 			i = run(&c, r, bad[j].nr, &o, &e);
@@ -555,7 +538,7 @@ main(void)
 			curve_free(&c);
 		}
 		mkcurve(&c, 6, 3, U1, P1, NULL);
-		r[0] = rec(DM_REC_TANGENT, 1, 0.5, 1, 0, 0);
+		r[0] = make_record(DM_REC_TANGENT, 1, 0.5, 1, 0, 0);
 		o = opts(1, 1);
 		i = run(&c, r, 1, &o, &e);
 		ok(i == -1 && strstr(e.msg, "free to move") != NULL, "refused: tangent alone with stretching");
@@ -590,8 +573,8 @@ main(void)
 			for (k = 0; k < cs[j].nr; k++) {
 				double t = cs[j].lo + (cs[j].hi - cs[j].lo) * k / (cs[j].nr - 1);
 
-				r[k] = cs[j].tangents && k % 2 ? rec(DM_REC_TANGENT, 1, t, 1, 0.5, 0) :
-				    rec(DM_REC_POINT, 0, t, t, cos(t), 0);
+				r[k] = cs[j].tangents && k % 2 ? make_record(DM_REC_TANGENT, 1, t, 1, 0.5, 0) :
+				    make_record(DM_REC_POINT, 0, t, t, cos(t), 0);
 			}
 			truth = dense_guard_cond(n, 3, U, cs[j].al, cs[j].be, r, cs[j].nr);
 			for (mode = 0; mode < 2; mode++) {

@@ -71,23 +71,16 @@ test_lane_basis(void)
 	double u[LANES], a, b, diff, worst = 0;
 	lane W[2 * DM_MAXDEG + 2], g[NGAPS], N[DM_MAXDEG + 1];
 	long values = 0, bad = 0;
-	int span[LANES], p, n, kind, s, nl, l, k, d, q, j, groups = 0;
+	int span[LANES], p, n, kind, s, nl, l, d, q, j, groups = 0;
 
 	for (p = 1; p <= DM_MAXDEG; p++)
 		for (kind = 0; kind < 4; kind++) {
 			n = p + 1 + rnd_int(0, 12);
 			make_knots(kinds[kind], n, p, U);
 			gauss_legendre(p, gx, gw);
-			for (s = p; s < n;) {
-				for (nl = 0; nl < LANES && s < n; s++)
-					if (U[s + 1] > U[s])
-						span[nl++] = s;
-				if (nl == 0)
-					break;
+			s = p;
+			while ((nl = lane_group(U, n, p, &s, span, W)) > 0) {
 				groups++;
-				for (l = 0; l < LANES; l++)
-					for (k = 0; k < 2 * p + 2; k++)
-						W[k][l] = U[span[l < nl ? l : 0] - p + k];
 				for (d = 0; d <= p; d++) {
 					lane_gaps(d, p, W, g);
 					/* q = -1 and p: the span's ends; else Gauss point q */

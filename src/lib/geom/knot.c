@@ -11,7 +11,7 @@
 #include "knot.h"
 #include "mem.h"
 
-/* X ascending, strictly inside (U[p], U[n]), no interior knot above p. */
+/* X ascending, strictly inside (U[p], U[n]), no interior knot above p: O(n + nx). */
 static int
 refine_check(const struct dm_curve *c, const double *X, int nx, struct dm_err *e)
 {
@@ -29,12 +29,15 @@ refine_check(const struct dm_curve *c, const double *X, int nx, struct dm_err *e
 		if (i > 0 && X[i] < X[i - 1])
 			return dm_errf(e, c->file, c->line, "knots to insert are not ascending");
 	}
-	for (i = 0; i < nx; i = j) {
+	/* both ascending: one merged pass counts each value's multiplicity */
+	for (i = 0, k = 0; i < nx; i = j) {
 		for (j = i; j < nx && X[j] == X[i]; j++)
 			;
 		mult = j - i;
-		for (k = 0; k < c->n + c->p + 1; k++)
-			mult += U[k] == X[i];
+		for (; k < c->n + c->p + 1 && U[k] < X[i]; k++)
+			;
+		for (; k < c->n + c->p + 1 && U[k] == X[i]; k++)
+			mult++;
 		if (mult > c->p)
 			return dm_errf(e, c->file, c->line,
 			    "refinement would give an interior knot multiplicity %d, above the degree %d",

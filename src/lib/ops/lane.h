@@ -31,6 +31,32 @@ typedef double lane[LANES];
  * group, from its knot window W[k + p] = U[s + k], k = -p .. p + 1; a
  * non-empty span lies inside every one of these gaps, so none is 0.
  */
+/*
+ * The next group: from span *s on, the next LANES non-empty spans of the
+ * n functions of degree p (fewer at the end) into span[], and the knots
+ * U[span - p .. span + p + 1] of each into W, a short group's spare lanes
+ * repeating its first span (computed, unused).  Returns the group's size,
+ * 0 when no span is left; *s moves past the group.  O(LANES p).
+ */
+#if defined(__GNUC__)
+__attribute__((unused))
+#endif
+static int
+lane_group(const double *U, int n, int p, int *s, int span[LANES], lane *W)
+{
+	int nl = 0, l, k;
+
+	for (; nl < LANES && *s < n; (*s)++)
+		if (U[*s + 1] > U[*s])
+			span[nl++] = *s;
+	if (nl == 0)
+		return 0;
+	for (l = 0; l < LANES; l++)
+		for (k = 0; k < 2 * p + 2; k++)
+			W[k][l] = U[span[l < nl ? l : 0] - p + k];
+	return nl;
+}
+
 #if defined(__GNUC__)
 __attribute__((unused))
 #endif

@@ -676,19 +676,21 @@ set_row(const struct solve_work *w, struct row *b, const struct dm_curve *c,
     const struct solve_con *q, const double *g, const struct solve_opts *o,
     struct solve_report *r)
 {
-	double ders[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)], bc;
+	double ders[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)], coef[DM_MAXDEG + 1], bc;
 	int p = w->p, sp = find_span(w->n, p, q->t, c->U), k = q->order, i, j;
 
 	basis_ders(sp, q->t, p, k, c->U, ders);
+	/* coef[i] = binom(k, i) g^(k-i), bc built up along i */
+	for (i = 0, bc = 1; g != NULL && i < k; bc = bc * (k - i) / (i + 1), i++)
+		coef[i] = bc * g[k - i];
 	b->first = sp - p;
 	b->norm2 = 0;
 	for (j = 0; j <= p; j++) {
 		b->v[j] = ders[k * (p + 1) + j];
 		if (g != NULL) {
 			b->v[j] *= g[0];
-			/* bc = binom(k, i), built up along i. */
-			for (i = 0, bc = 1; i < k; bc = bc * (k - i) / (i + 1), i++)
-				b->v[j] += bc * g[k - i] * ders[i * (p + 1) + j];
+			for (i = 0; i < k; i++)
+				b->v[j] += coef[i] * ders[i * (p + 1) + j];
 		}
 		b->norm2 += b->v[j] * b->v[j];
 	}

@@ -89,7 +89,7 @@ stiffness_add(int n, int p, const double *U, double alpha, double beta,
 	lane N0[TABLE], N1[TABLE], N2[TABLE], A0[TABLE], A1[TABLE], A2[TABLE];
 	lane E[TABLE], a, h, u, wt;
 	double *Krow;
-	int span[LANES], g, s, q, i, j, k, l, nl, m = p + 1;
+	int span[LANES], g, s, q, i, j, l, nl, m = p + 1;
 	int bend = beta != 0 && p >= 2, mass = gamma != 0;
 	int terms = (mass ? MASS : 0) | (alpha != 0 ? STRETCH : 0) | (bend ? BEND : 0);
 
@@ -105,20 +105,8 @@ stiffness_add(int n, int p, const double *U, double alpha, double beta,
 	memset(N2, 0, sizeof N2);
 	memset(A0, 0, sizeof A0);
 	memset(A2, 0, sizeof A2);
-	for (s = p; s < n;) {
-		/* The next LANES non-empty spans (fewer at the end). */
-		for (nl = 0; nl < LANES && s < n; s++)
-			if (U[s + 1] > U[s])
-				span[nl++] = s;
-		if (nl == 0)
-			break;
-		/* A short group's spare lanes repeat its first span, unused. */
-		for (l = 0; l < LANES; l++) {
-			const double *w = U + span[l < nl ? l : 0] - p;
-
-			for (k = 0; k < 2 * p + 2; k++)
-				W[k][l] = w[k];
-		}
+	s = p;
+	while ((nl = lane_group(U, n, p, &s, span, W)) > 0) {
 		/*
 		 * Function j of a span is N_{s-p+j}: its degree p - 1 part
 		 * N_{s-p+j,p-1} has support [U[s-p+j], U[s+j]], its degree
