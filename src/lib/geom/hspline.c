@@ -1,7 +1,9 @@
 /*
  * hspline.c - the homogeneous block spline of the knot operations: its
  * conversions from and to curves and surfaces, knot refinement (The NURBS
- * Book A5.4) and the clamping of the ends by knot insertion (A5.1).
+ * Book A5.4), the clamping of the ends by knot insertion (A5.1), and
+ * the bound of the distance of two such splines by refinement to the
+ * union of their knots.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -343,4 +345,82 @@ hs_clamp(const struct hspline *h, struct hspline *out, struct dm_err *e)
 	hs_free(&t);
 	reverse(out);
 	return 0;
+}
+
+double
+hs_block_dist(const double *a, const double *b, int k, int rational)
+{
+	double d = 0;
+	int j, q;
+
+	for (j = 0; j < k; j++) {
+		double s = 0;
+
+		for (q = 0; q < (rational ? 4 : 3); q++)
+			s += (a[4 * j + q] - b[4 * j + q]) * (a[4 * j + q] - b[4 * j + q]);
+		d = fmax(d, sqrt(s));
+	}
+	return d;
+}
+
+/*
+ * The knots of A (na) that B (nb) lacks, as multisets of sorted values,
+ * into X (room for na): one merge, O(na + nb).  Returns their count.
+ */
+static int
+knots_missing(const double *A, int na, const double *B, int nb, double *X)
+{
+	int i = 0, j = 0, nx = 0;
+
+	while (i < na) {
+		if (j < nb && B[j] < A[i])
+			j++;
+		else if (j < nb && B[j] == A[i])
+			i++, j++;
+		else
+			X[nx++] = A[i++];
+	}
+	return nx;
+}
+
+int
+hs_deviation(const struct hspline *a, const struct hspline *b, double *bound,
+    struct dm_err *e)
+{
+	struct hspline ra, rb;
+	double *X, d = 0, pmax = 0, wmin = INFINITY;
+	int na = a->n + a->p + 1, nb = b->n + b->p + 1, nx, i, j, D = HS_DIM(a), rc = -1;
+
+	memset(&ra, 0, sizeof ra);
+	memset(&rb, 0, sizeof rb);
+	if ((X = mem_alloc((size_t)(na > nb ? na : nb), sizeof *X)) == NULL)
+		return dm_errc(e, DM_ENOMEM, a->file, a->line, "out of memory");
+	nx = knots_missing(b->U, nb, a->U, na, X);
+	if (hs_refine(a, X, nx, &ra, e) < 0)
+		goto done;
+	nx = knots_missing(a->U, na, b->U, nb, X);
+	if (hs_refine(b, X, nx, &rb, e) < 0)
+		goto done;
+	for (i = 0; i < ra.n && i < rb.n; i++) {
+		d = fmax(d, hs_block_dist(ra.P + (size_t)D * i, rb.P + (size_t)D * i, a->k,
+		    a->rational));
+		if (!a->rational)
+			continue;
+		for (j = 0; j < a->k; j++) {
+			const double *o = ra.P + (size_t)D * i + 4 * j;
+
+			pmax = fmax(pmax, sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]) / o[3]);
+			wmin = fmin(wmin, rb.P[(size_t)D * i + 4 * j + 3]);
+		}
+	}
+	if (!a->rational)
+		*bound = d;
+	else
+		*bound = wmin > 0 ? d * (1 + pmax) / wmin : INFINITY;
+	rc = 0;
+done:
+	free(X);
+	hs_free(&ra);
+	hs_free(&rb);
+	return rc;
 }

@@ -78,4 +78,24 @@ int hs_elevate(const struct hspline *h, int t, struct hspline *out, struct dm_er
 int hs_remove(struct hspline *h, double u, int num, double tol, int *removed,
     double *spent, struct dm_err *e);
 
+/*
+ * The distance of the blocks a and b (HS_DIM numbers each): the largest
+ * over their k points, in 4D when rational, else in 3D (w is 1).  O(k).
+ */
+double hs_block_dist(const double *a, const double *b, int k, int rational);
+
+/*
+ * A bound of how far b lies from a at the same parameter, over the whole
+ * domain: both (same degree, k, rationality and domain, both clamped) are
+ * refined (A5.4) to the union of their knots, where the difference is one
+ * spline whose control points are the differences of theirs, so its
+ * largest block distance bounds it everywhere (convex hull).  A rational
+ * pair's homogeneous bound d becomes the Cartesian d (1 + |P|max) / w'min
+ * of eq. 5.30 made rigorous (remove.c), over a's points and b's refined
+ * weights.  *bound gets it (INFINITY when a weight of b is not positive).
+ * -1 with e filled: memory, limit.  O((na + nb) p k).
+ */
+int hs_deviation(const struct hspline *a, const struct hspline *b, double *bound,
+    struct dm_err *e);
+
 #endif

@@ -192,10 +192,14 @@ dot3(const double *a, const double *b)
 	return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-/* Projected, damped Newton on phi in [u0, u1] x [v0, v1] from pr. */
+/*
+ * Projected, damped Newton on phi in [u0, u1] x [v0, v1] from pr; a step
+ * below rel times the box's sides in both parameters is the last (0:
+ * only a step that lowers the distance no more ends it).
+ */
 static struct sprobe
 srefine(const struct dm_surface *s, const double x[3], struct sprobe pr,
-    const double box[4])
+    const double box[4], double rel)
 {
 	double D[18], r[3], g[2], H[3], step[2];
 	int it, k, half;
@@ -238,6 +242,13 @@ srefine(const struct dm_surface *s, const double x[3], struct sprobe pr,
 		}
 		if (step[0] == 0 && step[1] == 0)
 			break;
+		if (fabs(step[0]) <= rel * (box[1] - box[0]) && fabs(step[1]) <= rel * (box[3] - box[2])) {
+			nx = sprobe(s, fmin(fmax(pr.u + step[0], box[0]), box[1]),
+			    fmin(fmax(pr.v + step[1], box[2]), box[3]), x);
+			if (nx.d < pr.d)
+				pr = nx;
+			break;
+		}
 		for (half = 0; half < 60; half++) {
 			nx = sprobe(s, fmin(fmax(pr.u + step[0], box[0]), box[1]),
 			    fmin(fmax(pr.v + step[1], box[2]), box[3]), x);
@@ -298,7 +309,7 @@ surface_invert(const struct dm_surface *s, const double x[3], double *u, double 
 								low = 0;
 					if (!low)
 						continue;
-					r = srefine(s, x, g[a * (mv + 1) + b], box);
+					r = srefine(s, x, g[a * (mv + 1) + b], box, 0);
 					if (better(&r, &best))
 						best = r;
 				}
@@ -309,6 +320,32 @@ surface_invert(const struct dm_surface *s, const double x[3], double *u, double 
 	if (dist)
 		*dist = best.d;
 	return isfinite(best.d) ? 0 : -1;
+}
+
+/*
+ * surface_invert_near's last step: 1e-9 of the domain's sides.  The
+ * distance is flat at its minimum, so it is then right to about 1e-18 of
+ * the size; smaller steps only halve the line search down to rounding.
+ */
+#define NEAR_REL 1e-9
+
+void
+surface_invert_near(const struct dm_surface *s, const double x[3], double u0,
+    double v0, double *u, double *v, double *dist)
+{
+	double box[4];
+	struct sprobe r;
+
+	box[0] = surface_umin(s);
+	box[1] = surface_umax(s);
+	box[2] = surface_vmin(s);
+	box[3] = surface_vmax(s);
+	r = srefine(s, x, sprobe(s, fmin(fmax(u0, box[0]), box[1]),
+	    fmin(fmax(v0, box[2]), box[3]), x), box, NEAR_REL);
+	*u = r.u;
+	*v = r.v;
+	if (dist)
+		*dist = r.d;
 }
 
 void

@@ -48,4 +48,16 @@ void curve_distances(const struct dm_curve *c, const double *Q, const double *t,
 int surface_invert(const struct dm_surface *s, const double x[3], double *u,
     double *v, double *dist);
 
+/*
+ * The nearest surface point to x near a point of the surface known to be
+ * close, (u0, v0): the projected, damped Newton iteration of
+ * surface_invert from there, over the whole domain, without the global
+ * search; for a caller that knows where to look (a point of another
+ * surface of nearly the same parametrisation).  The distance falls at
+ * every step, so the answer is never farther than S(u0, v0).  *dist may
+ * be NULL.  O(p q) an iteration, a few iterations from a close start.
+ */
+void surface_invert_near(const struct dm_surface *s, const double x[3], double u0,
+    double v0, double *u, double *v, double *dist);
+
 #endif

@@ -58,23 +58,6 @@ pull(struct gap *g, int want)
 		h->U[g->ka++] = h->U[g->kb++];
 }
 
-/* Distance of blocks a and b: the largest over their 4D (3D when not rational) points. */
-static double
-block_dist(const double *a, const double *b, int k, int rational)
-{
-	double d = 0;
-	int j, q;
-
-	for (j = 0; j < k; j++) {
-		double s = 0;
-
-		for (q = 0; q < (rational ? 4 : 3); q++)
-			s += (a[4 * j + q] - b[4 * j + q]) * (a[4 * j + q] - b[4 * j + q]);
-		d = fmax(d, sqrt(s));
-	}
-	return d;
-}
-
 /*
  * The new points of one removal of U[r] (multiplicity s) into T, T[x]
  * standing for point first - 1 + x, and the bound of the Cartesian
@@ -103,14 +86,14 @@ try_remove(const struct hspline *h, int nlive, int r, int s, double *T)
 		}
 	}
 	if (j - i < 0)
-		d = block_dist(T + (size_t)D * (ii - 1), T + (size_t)D * (jj + 1), h->k, h->rational);
+		d = hs_block_dist(T + (size_t)D * (ii - 1), T + (size_t)D * (jj + 1), h->k, h->rational);
 	else {
 		double ai = (u - U[i]) / (U[i + p + 1] - U[i]);
 		double *c = T + (size_t)D * (last + 2 - off);	/* scratch past the end */
 
 		for (q = 0; q < D; q++)
 			c[q] = ai * T[(size_t)D * (ii + 1) + q] + (1 - ai) * T[(size_t)D * (ii - 1) + q];
-		d = block_dist(P + (size_t)D * i, c, h->k, h->rational);
+		d = hs_block_dist(P + (size_t)D * i, c, h->k, h->rational);
 	}
 	if (!h->rational)
 		return d;
