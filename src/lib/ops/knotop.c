@@ -157,6 +157,12 @@ carry(const struct dm_object *in, struct dm_object *ob, const struct dm_curve *w
 	return 0;
 }
 
+int
+knotop_carry(const struct dm_object *in, struct dm_object *ob, struct dm_err *e)
+{
+	return carry(in, ob, &in->curve, -1, e);
+}
+
 /* The Bezier pieces of the curve c, each an object of out. */
 static int
 split_curve(const struct dm_object *in, const struct dm_curve *c, struct outv *o,

@@ -55,4 +55,12 @@ struct knotop_opts {
  */
 dm_transform knotop_doc;
 
+/*
+ * The records of the curve in onto ob, made of it with the same
+ * parametrisation, and its stiffness block when ob's degree and knots
+ * are in's (it belongs to the basis); nothing for a surface.  -1 with e
+ * filled when memory runs out.  O(records + block).
+ */
+int knotop_carry(const struct dm_object *in, struct dm_object *ob, struct dm_err *e);
+
 #endif
