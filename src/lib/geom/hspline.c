@@ -383,13 +383,89 @@ knots_missing(const double *A, int na, const double *B, int nb, double *X)
 	return nx;
 }
 
-int
-hs_deviation(const struct hspline *a, const struct hspline *b, double *bound,
+/* X gets r knots evenly inside every non-empty span of h's; returns their count. */
+static int
+split_spans(const double *U, int n, int p, int r, double *X)
+{
+	int s, j, nx = 0;
+
+	for (s = p; s < n; s++)
+		if (U[s] < U[s + 1])
+			for (j = 1; j <= r; j++)
+				X[nx++] = U[s] + (U[s + 1] - U[s]) * j / (r + 1);
+	return nx;
+}
+
+/* h refined with r knots inside each span, in place. */
+static int
+refine_spans(struct hspline *h, int r, struct dm_err *e)
+{
+	struct hspline t;
+	double *X;
+	int rc;
+
+	if (r == 0)
+		return 0;
+	if ((X = mem_alloc((size_t)h->n * (size_t)r + 1, sizeof *X)) == NULL)
+		return dm_errc(e, DM_ENOMEM, h->file, h->line, "out of memory");
+	rc = hs_refine(h, X, split_spans(h->U, h->n, h->p, r, X), &t, e);
+	free(X);
+	if (rc == 0) {
+		hs_free(h);
+		*h = t;
+	}
+	return rc;
+}
+
+/* The largest block distance of E's points from 0 (3D, or 4D when rational). */
+static double
+largest(const struct hspline *E)
+{
+	static const double zero[4] = { 0, 0, 0, 0 };
+	double d = 0;
+	size_t i;
+
+	for (i = 0; i < (size_t)E->n * (size_t)E->k; i++)
+		d = fmax(d, hs_block_dist(E->P + 4 * i, zero, 1, E->rational));
+	return d;
+}
+
+/*
+ * The difference's largest point once its blocks, each a curve on cross,
+ * are refined too: a block at a time, in O(k (r + 1)) memory.
+ */
+static int
+cross_largest(const struct hspline *E, const struct hs_cross *cross, int r, double *d,
     struct dm_err *e)
+{
+	struct hspline c, t = *E;
+	int i;
+
+	t.k = 1;
+	*d = 0;
+	for (i = 0; i < E->n; i++) {
+		if (hs_alloc(&c, E->k, cross->p, &t, e) < 0)
+			return -1;
+		memcpy(c.U, cross->U, sizeof *c.U * (size_t)(E->k + cross->p + 1));
+		memcpy(c.P, E->P + (size_t)HS_DIM(E) * (size_t)i, sizeof *c.P * (size_t)HS_DIM(E));
+		if (refine_spans(&c, r, e) < 0) {
+			hs_free(&c);
+			return -1;
+		}
+		*d = fmax(*d, largest(&c));
+		hs_free(&c);
+	}
+	return 0;
+}
+
+int
+hs_deviation(const struct hspline *a, const struct hspline *b, const struct hs_cross *cross,
+    int r, double *bound, struct dm_err *e)
 {
 	struct hspline ra, rb;
 	double *X, d = 0, pmax = 0, wmin = INFINITY;
-	int na = a->n + a->p + 1, nb = b->n + b->p + 1, nx, i, j, D = HS_DIM(a), rc = -1;
+	int na = a->n + a->p + 1, nb = b->n + b->p + 1, nx, j, rc = -1;
+	size_t i, D = (size_t)HS_DIM(a);
 
 	memset(&ra, 0, sizeof ra);
 	memset(&rb, 0, sizeof rb);
@@ -401,18 +477,23 @@ hs_deviation(const struct hspline *a, const struct hspline *b, double *bound,
 	nx = knots_missing(a->U, na, b->U, nb, X);
 	if (hs_refine(b, X, nx, &rb, e) < 0)
 		goto done;
-	for (i = 0; i < ra.n && i < rb.n; i++) {
-		d = fmax(d, hs_block_dist(ra.P + (size_t)D * i, rb.P + (size_t)D * i, a->k,
-		    a->rational));
-		if (!a->rational)
-			continue;
+	/* ra becomes the difference, a spline on the union of the knots */
+	for (i = 0; i < (size_t)ra.n && a->rational; i++)
 		for (j = 0; j < a->k; j++) {
-			const double *o = ra.P + (size_t)D * i + 4 * j;
+			const double *o = ra.P + D * i + 4 * (size_t)j;
 
 			pmax = fmax(pmax, sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]) / o[3]);
-			wmin = fmin(wmin, rb.P[(size_t)D * i + 4 * j + 3]);
+			wmin = fmin(wmin, rb.P[D * i + 4 * (size_t)j + 3]);
 		}
-	}
+	for (i = 0; i < (size_t)ra.n * D; i++)
+		ra.P[i] -= rb.P[i];
+	hs_free(&rb);
+	if (refine_spans(&ra, r, e) < 0)
+		goto done;
+	if (cross == NULL)
+		d = largest(&ra);
+	else if (cross_largest(&ra, cross, r, &d, e) < 0)
+		goto done;
 	if (!a->rational)
 		*bound = d;
 	else

@@ -85,17 +85,31 @@ int hs_remove(struct hspline *h, double u, int num, double tol, int *removed,
 double hs_block_dist(const double *a, const double *b, int k, int rational);
 
 /*
+ * The blocks' own spline, for a surface's rows (or columns): each block
+ * of k points is a B-spline of degree p on the k + p + 1 knots U.
+ */
+struct hs_cross {
+	const double *U;
+	int p;
+};
+
+/*
  * A bound of how far b lies from a at the same parameter, over the whole
  * domain: both (same degree, k, rationality and domain, both clamped) are
  * refined (A5.4) to the union of their knots, where the difference is one
  * spline whose control points are the differences of theirs, so its
- * largest block distance bounds it everywhere (convex hull).  A rational
- * pair's homogeneous bound d becomes the Cartesian d (1 + |P|max) / w'min
- * of eq. 5.30 made rigorous (remove.c), over a's points and b's refined
- * weights.  *bound gets it (INFINITY when a weight of b is not positive).
- * -1 with e filled: memory, limit.  O((na + nb) p k).
+ * largest point bounds it everywhere (convex hull).  Refined further by r
+ * knots inside each span, in the blocks' own direction too when cross is
+ * not NULL (a surface, whose rows' control points bound it), the control
+ * points close in on the difference, the bound's excess shrinking as
+ * 1/(r + 1)^2.  A rational pair's homogeneous bound d becomes the
+ * Cartesian d (1 + |P|max) / w'min of eq. 5.30 made rigorous (remove.c),
+ * over a's points and b's weights on the union.  *bound gets it
+ * (INFINITY when a weight of b is not positive).  -1 with e filled:
+ * memory, limit.  O((na + nb) (r + 1)^2 p k) time, the refined
+ * difference's memory.
  */
-int hs_deviation(const struct hspline *a, const struct hspline *b, double *bound,
-    struct dm_err *e);
+int hs_deviation(const struct hspline *a, const struct hspline *b, const struct hs_cross *cross,
+    int r, double *bound, struct dm_err *e);
 
 #endif

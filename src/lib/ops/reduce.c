@@ -28,6 +28,27 @@
 #include "solve.h"
 
 /* Doublings and halvings of the removal's tolerance searches: 2^64 of range. */
+/*
+ * Knots inside each span for the bound (hs_deviation): its excess over
+ * the largest deviation shrinks as 1/(r + 1)^2 (on the face, r = 3 brings
+ * a bound of 7.5 for 0.68 measured to 0.76), its memory as (r + 1); r is
+ * the largest up to 3 whose refined difference stays within BOUND_POINTS
+ * 4D points.
+ */
+#define BOUND_POINTS (1L << 22)
+
+static int
+bound_split(const struct hspline *h)
+{
+	double size = (double)h->n * h->k;
+	int r;
+
+	for (r = 3; r > 0; r--)
+		if (size * (r + 1) <= BOUND_POINTS)
+			break;
+	return r;
+}
+
 /* Removals whose bound is below EXACT times the scale are exact but for rounding. */
 #define EXACT 1e-12
 
@@ -488,8 +509,8 @@ consider(struct hspline *c, double dev, struct hspline *best, double *bdev)
 
 /* The projection onto choose_knots' N knots, and its bound into *dev. */
 static int
-project_n(const struct hspline *h, int N, struct hspline *out, double *dev,
-    struct dm_err *e)
+project_n(const struct hspline *h, const struct hs_cross *x, int N, struct hspline *out,
+    double *dev, struct dm_err *e)
 {
 	double *U;
 	int rc;
@@ -500,7 +521,7 @@ project_n(const struct hspline *h, int N, struct hspline *out, double *dev,
 	if (rc == 0)
 		rc = project(h, U, N, out, e);
 	free(U);
-	if (rc == 0 && (rc = hs_deviation(h, out, dev, e)) < 0)
+	if (rc == 0 && (rc = hs_deviation(h, out, x, bound_split(h), dev, e)) < 0)
 		hs_free(out);
 	return rc;
 }
@@ -514,8 +535,8 @@ project_n(const struct hspline *h, int N, struct hspline *out, double *dev,
  * O(log n) projections.
  */
 static int
-within_tol(const struct hspline *h, double tol, struct hspline *out, double *dev,
-    struct dm_err *e)
+within_tol(const struct hspline *h, const struct hs_cross *x, double tol,
+    struct hspline *out, double *dev, struct dm_err *e)
 {
 	struct hspline best, f;
 	double bdev, spent, d;
@@ -524,14 +545,14 @@ within_tol(const struct hspline *h, double tol, struct hspline *out, double *dev
 
 	if (removal(h, tol, &best, &spent, e) < 0)
 		return -1;
-	if (hs_deviation(h, &best, &bdev, e) < 0) {
+	if (hs_deviation(h, &best, x, bound_split(h), &bdev, e) < 0) {
 		hs_free(&best);
 		return -1;
 	}
 	bdev = fmin(bdev, spent);
 	for (hi = best.n + 1; hi - lo > 1; ) {
 		mid = lo + (hi - lo) / 2;
-		if (project_n(h, mid, &f, &d, &e1) < 0) {
+		if (project_n(h, x, mid, &f, &d, &e1) < 0) {
 			if (e1.cls != DM_ENUMERIC) {
 				hs_free(&best);
 				*e = e1;
@@ -555,8 +576,8 @@ within_tol(const struct hspline *h, double tol, struct hspline *out, double *dev
 
 /* The naive way within tol: the least N whose re-interpolation is within, by bisection. */
 static int
-naive_tol(const struct hspline *h, double tol, struct hspline *out, double *dev,
-    struct dm_err *e)
+naive_tol(const struct hspline *h, const struct hs_cross *x, double tol,
+    struct hspline *out, double *dev, struct dm_err *e)
 {
 	struct hspline f;
 	int lo = h->p, hi = h->n, mid;
@@ -565,7 +586,7 @@ naive_tol(const struct hspline *h, double tol, struct hspline *out, double *dev,
 	memset(out, 0, sizeof *out);
 	while (hi - lo > 1) {
 		mid = lo + (hi - lo) / 2;
-		if (naive(h, mid, &f, e) < 0 || hs_deviation(h, &f, &d, e) < 0) {
+		if (naive(h, mid, &f, e) < 0 || hs_deviation(h, &f, x, bound_split(h), &d, e) < 0) {
 			hs_free(&f);
 			hs_free(out);
 			return -1;
@@ -591,37 +612,37 @@ naive_tol(const struct hspline *h, double tol, struct hspline *out, double *dev,
  * into out, *dev its bound.
  */
 static int
-reduce_dir(const struct hspline *h, const struct reduce_opts *o, double tol,
-    struct hspline *out, double *dev, struct dm_err *e)
+reduce_dir(const struct hspline *h, const struct hs_cross *x, const struct reduce_opts *o,
+    double tol, struct hspline *out, double *dev, struct dm_err *e)
 {
 	int N = 0, rc;
 
 	*dev = 0;
 	if (o->tol > 0)
-		return o->naive ? naive_tol(h, tol, out, dev, e) : within_tol(h, tol, out, dev, e);
+		return o->naive ? naive_tol(h, x, tol, out, dev, e) : within_tol(h, x, tol, out, dev, e);
 	if (target(o, h, &N, e) < 0)
 		return -1;
 	if (N == h->n)
 		return copy(h, out, e);
 	if (!o->naive)
-		return project_n(h, N, out, dev, e);
+		return project_n(h, x, N, out, dev, e);
 	rc = naive(h, N, out, e);
-	if (rc == 0 && (rc = hs_deviation(h, out, dev, e)) < 0)
+	if (rc == 0 && (rc = hs_deviation(h, out, x, bound_split(h), dev, e)) < 0)
 		hs_free(out);
 	return rc;
 }
 
 /* h (of a curve, or a surface in direction d) reduced: a clamped copy first. */
 static int
-reduce_hs(struct hspline *h, const struct reduce_opts *o, double tol, struct hspline *out,
-    double *dev, struct dm_err *e)
+reduce_hs(struct hspline *h, const struct hs_cross *x, const struct reduce_opts *o,
+    double tol, struct hspline *out, double *dev, struct dm_err *e)
 {
 	struct hspline c;
 	int rc;
 
 	if (hs_clamp(h, &c, e) < 0)
 		return -1;
-	rc = reduce_dir(&c, o, tol, out, dev, e);
+	rc = reduce_dir(&c, x, o, tol, out, dev, e);
 	hs_free(&c);
 	return rc;
 }
@@ -635,7 +656,7 @@ reduce_curve(const struct dm_curve *c, const struct reduce_opts *o, struct dm_cu
 
 	if (hs_from_curve(c, &h, e) < 0)
 		return -1;
-	rc = reduce_hs(&h, o, o->tol, &r, &rep->bound, e);
+	rc = reduce_hs(&h, NULL, o, o->tol, &r, &rep->bound, e);
 	hs_free(&h);
 	if (rc < 0)
 		return -1;
@@ -654,6 +675,7 @@ reduce_surface(const struct dm_surface *s, const struct reduce_opts *o,
 {
 	struct dm_surface cur, next;
 	struct hspline h, r;
+	struct hs_cross x;
 	double dev;
 	int d, rc;
 
@@ -666,9 +688,11 @@ reduce_surface(const struct dm_surface *s, const struct reduce_opts *o,
 	for (d = 0; d < 2; d++) {
 		if (!(o->dirs & (1 << d)) || (d ? cur.nv : cur.nu) == 1)
 			continue;
+		x.U = d ? cur.U : cur.V;
+		x.p = d ? cur.p : cur.q;
 		if (hs_from_surface(&cur, d, &h, e) < 0)
 			goto fail;
-		rc = reduce_hs(&h, o, o->tol - rep->bound, &r, &dev, e);
+		rc = reduce_hs(&h, &x, o, o->tol - rep->bound, &r, &dev, e);
 		hs_free(&h);
 		if (rc < 0)
 			goto fail;
