@@ -431,77 +431,148 @@ largest(const struct hspline *E)
 }
 
 /*
- * The difference's largest point once its blocks, each a curve on cross,
- * are refined too: a block at a time, in O(k (r + 1)) memory.
+ * Block i of H as a spline of its own, refined by r knots inside each
+ * span when it is a curve on cross (a surface's row); without cross, the
+ * one point of the block.
  */
 static int
-cross_largest(const struct hspline *E, const struct hs_cross *cross, int r, double *d,
-    struct dm_err *e)
+block_refined(const struct hspline *H, int i, const struct hs_cross *cross, int r,
+    struct hspline *c, struct dm_err *e)
 {
-	struct hspline c, t = *E;
-	int i;
+	struct hspline t = *H;
+	int k = cross ? H->k : 1, p = cross ? cross->p : 0;
 
 	t.k = 1;
-	*d = 0;
-	for (i = 0; i < E->n; i++) {
-		if (hs_alloc(&c, E->k, cross->p, &t, e) < 0)
-			return -1;
-		memcpy(c.U, cross->U, sizeof *c.U * (size_t)(E->k + cross->p + 1));
-		memcpy(c.P, E->P + (size_t)HS_DIM(E) * (size_t)i, sizeof *c.P * (size_t)HS_DIM(E));
-		if (refine_spans(&c, r, e) < 0) {
-			hs_free(&c);
-			return -1;
-		}
-		*d = fmax(*d, largest(&c));
-		hs_free(&c);
+	if (hs_alloc(c, k, p, &t, e) < 0)
+		return -1;
+	if (cross)
+		memcpy(c->U, cross->U, sizeof *c->U * (size_t)(k + p + 1));
+	else
+		c->U[0] = 0, c->U[1] = 1;
+	memcpy(c->P, H->P + (size_t)HS_DIM(H) * (size_t)i, sizeof *c->P * (size_t)HS_DIM(H));
+	if (cross && refine_spans(c, r, e) < 0) {
+		hs_free(c);
+		return -1;
 	}
 	return 0;
+}
+
+/*
+ * The rational bound on one window of the nets (the (p + 1) x (q + 1)
+ * points in the support of a span, or patch): with c the mean of a's
+ * points there, C - C' = ((D_xyz - D_w c) - D_w (C - c)) / w', and each
+ * part is bounded by the window's points (convex hull): the homogeneous
+ * difference E, a's Cartesian points, b's weights.
+ */
+static double
+window_bound(struct hspline *A, struct hspline *B, struct hspline *E, int nw, int t, int q)
+{
+	double c[3] = { 0, 0, 0 }, rr = 0, ed = 0, dw = 0, wmin = INFINITY;
+	int i, j, k, m = 0;
+
+	for (i = 0; i < nw; i++)
+		for (j = t - q; j <= t; j++, m++)
+			for (k = 0; k < 3; k++)
+				c[k] += A[i].P[4 * j + k] / A[i].P[4 * j + 3];
+	for (k = 0; k < 3; k++)
+		c[k] /= m;
+	for (i = 0; i < nw; i++)
+		for (j = t - q; j <= t; j++) {
+			const double *a = A[i].P + 4 * j, *d = E[i].P + 4 * j;
+			double s = 0, f = 0;
+
+			for (k = 0; k < 3; k++) {
+				s += (a[k] / a[3] - c[k]) * (a[k] / a[3] - c[k]);
+				f += (d[k] - d[3] * c[k]) * (d[k] - d[3] * c[k]);
+			}
+			rr = fmax(rr, sqrt(s));
+			ed = fmax(ed, sqrt(f));
+			dw = fmax(dw, fabs(d[3]));
+			wmin = fmin(wmin, B[i].P[4 * j + 3]);
+		}
+	return wmin > 0 ? (ed + dw * rr) / wmin : INFINITY;
+}
+
+/*
+ * The bound from the refined a, b and their difference E (same knots):
+ * the largest point of E, its blocks refined across (non-rational); the
+ * largest window_bound over every window, a ring of p + 1 blocks refined
+ * across at a time (rational).  O(n k (r + 1) p q) time, O(p k (r + 1)).
+ */
+static int
+bound_of(const struct hspline *a, const struct hspline *b, const struct hspline *E,
+    const struct hs_cross *cross, int r, double *d, struct dm_err *e)
+{
+	struct hspline A[DM_MAXDEG + 1], B[DM_MAXDEG + 1], F[DM_MAXDEG + 1], c;
+	int i, t, p = a->p, q = cross ? cross->p : 0, w = p + 1, rc = -1;
+
+	*d = 0;
+	if (!a->rational) {
+		for (i = 0; i < E->n; i++) {
+			if (block_refined(E, i, cross, r, &c, e) < 0)
+				return -1;
+			*d = fmax(*d, largest(&c));
+			hs_free(&c);
+		}
+		return 0;
+	}
+	memset(A, 0, sizeof A);
+	memset(B, 0, sizeof B);
+	memset(F, 0, sizeof F);
+	for (i = 0; i < E->n; i++) {
+		hs_free(&A[i % w]);
+		hs_free(&B[i % w]);
+		hs_free(&F[i % w]);
+		if (block_refined(a, i, cross, r, &A[i % w], e) < 0 ||
+		    block_refined(b, i, cross, r, &B[i % w], e) < 0 ||
+		    block_refined(E, i, cross, r, &F[i % w], e) < 0)
+			goto done;
+		if (i < p)
+			continue;
+		for (t = q; t < A[0].n; t++)
+			*d = fmax(*d, window_bound(A, B, F, w, t, q));
+	}
+	rc = 0;
+done:
+	for (i = 0; i < w; i++) {
+		hs_free(&A[i]);
+		hs_free(&B[i]);
+		hs_free(&F[i]);
+	}
+	return rc;
 }
 
 int
 hs_deviation(const struct hspline *a, const struct hspline *b, const struct hs_cross *cross,
     int r, double *bound, struct dm_err *e)
 {
-	struct hspline ra, rb;
-	double *X, d = 0, pmax = 0, wmin = INFINITY;
-	int na = a->n + a->p + 1, nb = b->n + b->p + 1, nx, j, rc = -1;
-	size_t i, D = (size_t)HS_DIM(a);
+	struct hspline ra, rb, E;
+	double *X;
+	int na = a->n + a->p + 1, nb = b->n + b->p + 1, nx, rc = -1;
+	size_t i;
 
 	memset(&ra, 0, sizeof ra);
 	memset(&rb, 0, sizeof rb);
+	memset(&E, 0, sizeof E);
 	if ((X = mem_alloc((size_t)(na > nb ? na : nb), sizeof *X)) == NULL)
 		return dm_errc(e, DM_ENOMEM, a->file, a->line, "out of memory");
 	nx = knots_missing(b->U, nb, a->U, na, X);
 	if (hs_refine(a, X, nx, &ra, e) < 0)
 		goto done;
 	nx = knots_missing(a->U, na, b->U, nb, X);
-	if (hs_refine(b, X, nx, &rb, e) < 0)
+	if (hs_refine(b, X, nx, &rb, e) < 0 || hs_refine(&ra, NULL, 0, &E, e) < 0)
 		goto done;
-	/* ra becomes the difference, a spline on the union of the knots */
-	for (i = 0; i < (size_t)ra.n && a->rational; i++)
-		for (j = 0; j < a->k; j++) {
-			const double *o = ra.P + D * i + 4 * (size_t)j;
-
-			pmax = fmax(pmax, sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]) / o[3]);
-			wmin = fmin(wmin, rb.P[D * i + 4 * (size_t)j + 3]);
-		}
-	for (i = 0; i < (size_t)ra.n * D; i++)
-		ra.P[i] -= rb.P[i];
-	hs_free(&rb);
-	if (refine_spans(&ra, r, e) < 0)
+	for (i = 0; i < (size_t)E.n * (size_t)HS_DIM(&E); i++)
+		E.P[i] -= rb.P[i];
+	if (refine_spans(&E, r, e) < 0)
 		goto done;
-	if (cross == NULL)
-		d = largest(&ra);
-	else if (cross_largest(&ra, cross, r, &d, e) < 0)
+	if (a->rational && (refine_spans(&ra, r, e) < 0 || refine_spans(&rb, r, e) < 0))
 		goto done;
-	if (!a->rational)
-		*bound = d;
-	else
-		*bound = wmin > 0 ? d * (1 + pmax) / wmin : INFINITY;
-	rc = 0;
+	rc = bound_of(&ra, &rb, &E, cross, r, bound, e);
 done:
 	free(X);
 	hs_free(&ra);
 	hs_free(&rb);
+	hs_free(&E);
 	return rc;
 }

@@ -102,12 +102,14 @@ struct hs_cross {
  * knots inside each span, in the blocks' own direction too when cross is
  * not NULL (a surface, whose rows' control points bound it), the control
  * points close in on the difference, the bound's excess shrinking as
- * 1/(r + 1)^2.  A rational pair's homogeneous bound d becomes the
- * Cartesian d (1 + |P|max) / w'min of eq. 5.30 made rigorous (remove.c),
- * over a's points and b's weights on the union.  *bound gets it
- * (INFINITY when a weight of b is not positive).  -1 with e filled:
- * memory, limit.  O((na + nb) (r + 1)^2 p k) time, the refined
- * difference's memory.
+ * 1/(r + 1)^2.  A rational pair's bound is taken window by window (the
+ * points in the support of one span, or patch): with c the mean of a's
+ * points there, |C - C'| <= (|D_xyz - D_w c| + |D_w| |C - c|) / w', D the
+ * homogeneous difference, each part bounded by the window's points (the
+ * book's eq. 5.30 made rigorous and local).  *bound gets it (INFINITY
+ * when a weight of b is not positive).  -1 with e filled: memory, limit.
+ * O((na + nb) (r + 1)^2 p q k) time, three refined nets' memory when
+ * rational, one else.
  */
 int hs_deviation(const struct hspline *a, const struct hspline *b, const struct hs_cross *cross,
     int r, double *bound, struct dm_err *e);
