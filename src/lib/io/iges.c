@@ -9,6 +9,7 @@
  * point and an upper-case exponent, as IGES's real constants have them
  * ("1." "2.5E-07").
  */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,6 +19,7 @@
 #include "basis.h"
 #include "dmlimits.h"
 #include "iges.h"
+#include "mem.h"
 #include "num.h"
 
 /* A section being written: 80-column lines, data in the first width. */
@@ -328,6 +330,8 @@ set_props(struct ent *t, const struct dm_object *ob)
 	if (ob->kind == DM_OBJ_CURVE) {
 		t->type = 126;
 		t->planar = plane(P, c->n, t->normal);
+		if (!t->planar)
+			memset(t->normal, 0, sizeof t->normal);
 		curve_point(c, curve_tmin(c), a);
 		curve_point(c, curve_tmax(c), b);
 		t->closed = dist(a, b) <= eps;
@@ -685,4 +689,1135 @@ iges_write(struct dm_out *o, const struct dm_doc *doc, const struct iges_opts *o
 	out_bytes(o, tl, 81);
 	free(t);
 	return 0;
+}
+
+/* ---- the reader ---- */
+
+#define MAXGLOBAL	1000	/* lines of the Global section read, at most */
+#define MAXTOK		64	/* characters of a parameter (not a string) */
+#define MAXCHAIN	64	/* transformation matrices applied in a chain */
+#define BACKPTRS	10000	/* associativity and property pointers after the data */
+#define PI		3.14159265358979323846
+
+/* A directory entry, what the reader needs of its 20 fields. */
+struct de {
+	int type, form;
+	long pointer, count;	/* its parameter lines */
+	long transform;		/* directory line of a 124, or 0 */
+	int use, subord;	/* the status's entity use flag and subordinate switch */
+	long line;		/* the file's line of its first directory line */
+	char label[9];
+	int seen;		/* its parameter data has been read */
+	int skipped;		/* warned about once the file has been read */
+	double *matrix;		/* a 124's 12 numbers */
+	char *name;		/* a 406 form 15's name */
+	long namede;		/* directory line of its name property, or 0 */
+	int obj;		/* index + 1 of the object made from it, or 0 */
+};
+
+/* An entity's parameters as they stream: numbers, NaN for a string. */
+struct params {
+	double *v;
+	size_t n, cap, limit;
+	long *vline;		/* the values read before each of its lines */
+	long nline, linecap;
+	char str[DM_MAXNAME + 1];	/* the first string parameter, cut */
+	int nstr;
+	char tok[MAXTOK + 1];	/* the parameter being read */
+	int ntok;
+	long holl;		/* characters of a string still to come */
+	int in_holl, after_holl, ended, header;
+	long first;		/* the file's line of its first parameter line */
+};
+
+struct reader {
+	FILE *f;
+	const char *name;
+	struct dm_err *e;
+	long lineno;
+	char line[84];
+	int sect;		/* index in "SGDPT" of the section being read */
+	long nsect[5];		/* lines of each section so far */
+	char pdelim, rdelim;
+	char *global;		/* the Global section's columns 1-72 */
+	long gline;		/* the file's line of its first line */
+	struct de *de;
+	size_t nde, decap;
+	long cur;		/* the entity whose parameter lines are being read, or -1 */
+	long curfirst, curcount;
+	struct params pa;
+	struct dm_doc *doc;
+	size_t objcap;
+};
+
+static const char sections[] = "SGDPT";
+
+/* One line into r->line, checked to be 80 columns: 1, 0 at the end, or -1. */
+static int
+read_line(struct reader *r)
+{
+	int c, n = 0;
+
+	while ((c = getc(r->f)) != EOF && c != '\n') {
+		if (n < 82)
+			r->line[n] = (char)c;
+		n++;
+	}
+	if (ferror(r->f))
+		return dm_errc(r->e, DM_ESYSTEM, r->name, r->lineno + 1, "read error");
+	if (c == EOF && n == 0)
+		return 0;
+	r->lineno++;
+	if (n > 80 && n <= 81 && r->line[80] == '\r')
+		n = 80;
+	if (n != 80)
+		return dm_errf(r->e, r->name, r->lineno,
+		    "line of %d columns: IGES lines have 80", n);
+	r->line[80] = '\0';
+	if (memchr(r->line, '\0', 80) != NULL)
+		return dm_errf(r->e, r->name, r->lineno, "NUL byte in the line");
+	return 1;
+}
+
+/*
+ * An integer of columns [at, at + w) of the line: blanks around digits
+ * with an optional sign, all blank for 0.  -1 with e filled otherwise.
+ */
+static int
+int_field(struct reader *r, int at, int w, const char *what, long *v)
+{
+	char t[16];
+	int i = at, end = at + w, neg = 0;
+
+	*v = 0;
+	while (i < end && r->line[i] == ' ')
+		i++;
+	if (i < end && (r->line[i] == '-' || r->line[i] == '+'))
+		neg = r->line[i++] == '-';
+	if (i == end && !neg)
+		return 0;
+	for (; i < end && r->line[i] >= '0' && r->line[i] <= '9'; i++)
+		*v = 10 * *v + (r->line[i] - '0');
+	while (i < end && r->line[i] == ' ')
+		i++;
+	if (i < end || (neg && *v == 0 && r->line[i - 1] == '-')) {
+		memcpy(t, r->line + at, (size_t)w);
+		t[w] = '\0';
+		return dm_errf(r->e, r->name, r->lineno, "%s '%s' is not an integer", what, t);
+	}
+	if (neg)
+		*v = -*v;
+	return 0;
+}
+
+/* The section letter and the sequence number of the line just read. */
+static int
+line_kind(struct reader *r)
+{
+	const char *s = strchr(sections, r->line[72]);
+	long seq;
+	int k;
+
+	if (r->line[72] == 'C' || r->line[72] == 'B')
+		return dm_errf(r->e, r->name, r->lineno,
+		    "compressed or binary IGES (column 73 '%c') is not read", r->line[72]);
+	if (s == NULL || r->line[72] == '\0')
+		return dm_errf(r->e, r->name, r->lineno,
+		    "column 73 is '%c', not a section letter S, G, D, P or T", r->line[72]);
+	k = (int)(s - sections);
+	if (r->sect == 4)
+		return dm_errf(r->e, r->name, r->lineno, "a line after the terminate line");
+	if (k < r->sect)
+		return dm_errf(r->e, r->name, r->lineno,
+		    "a %c line after the %c section", sections[k], sections[r->sect]);
+	r->sect = k;
+	if (int_field(r, 73, 7, "sequence number", &seq) < 0)
+		return -1;
+	if (seq != r->nsect[k] + 1)
+		return dm_errf(r->e, r->name, r->lineno,
+		    "sequence number %ld of the %c section, not %ld", seq, sections[k],
+		    r->nsect[k] + 1);
+	r->nsect[k]++;
+	return k;
+}
+
+/*
+ * The Global section: its delimiters (parameters 1 and 2, each "1Hc" or
+ * empty for ',' and ';') and every parameter's form, so that a
+ * Hollerith count that lies is found here.  O(its size).
+ */
+static int
+global(struct reader *r)
+{
+	const char *g = r->global;
+	size_t n = g ? strlen(g) : 0, i = 0, k;
+	long cnt;
+	int field = 0;
+
+	r->pdelim = ',';
+	r->rdelim = ';';
+	for (field = 1; i < n; field++) {
+		while (i < n && g[i] == ' ')
+			i++;
+		if (i < n && g[i] >= '0' && g[i] <= '9') {
+			for (cnt = 0, k = i; k < n && g[k] >= '0' && g[k] <= '9' && cnt < 100000; k++)
+				cnt = 10 * cnt + (g[k] - '0');
+			if (k < n && g[k] == 'H') {
+				if ((size_t)cnt > n - k - 1)
+					return dm_errf(r->e, r->name, r->gline + (long)(i / 72),
+					    "global parameter %d: string of %ld characters runs past the section's end",
+					    field, cnt);
+				if (field <= 2 && cnt == 1)
+					*(field == 1 ? &r->pdelim : &r->rdelim) = g[k + 1];
+				i = k + 1 + (size_t)cnt;
+				while (i < n && g[i] == ' ')
+					i++;
+				if (i < n && g[i] != r->pdelim && g[i] != r->rdelim)
+					return dm_errf(r->e, r->name, r->gline + (long)(i / 72),
+					    "global parameter %d: string of %ld characters followed by '%c', not a delimiter",
+					    field, cnt, g[i]);
+			}
+		}
+		while (i < n && g[i] != r->pdelim && g[i] != r->rdelim)
+			i++;
+		if (i < n && g[i] == r->rdelim)
+			return 0;
+		i++;
+	}
+	if (r->nsect[1] > 0)
+		return dm_errf(r->e, r->name, r->gline + r->nsect[1] - 1,
+		    "the global section does not end in '%c'", r->rdelim);
+	return 0;
+}
+
+/* The Global section's line: its columns 1-72 kept, for global(). */
+static int
+global_line(struct reader *r)
+{
+	size_t n = r->global ? strlen(r->global) : 0;
+	char *g;
+
+	if (r->nsect[1] > MAXGLOBAL)
+		return dm_errc(r->e, DM_ELIMIT, r->name, r->lineno,
+		    "a global section of more than %d lines", MAXGLOBAL);
+	if ((g = realloc(r->global, n + 73)) == NULL)
+		return dm_errc(r->e, DM_ENOMEM, r->name, r->lineno, "out of memory");
+	if (n == 0)
+		r->gline = r->lineno;
+	memcpy(g + n, r->line, 72);
+	g[n + 72] = '\0';
+	r->global = g;
+	return 0;
+}
+
+/* A Directory line: the first of an entry makes it, the second ends it. */
+static int
+directory_line(struct reader *r)
+{
+	struct de *d;
+	long v, type2;
+	int k;
+
+	if (r->nsect[2] % 2 == 1) {
+		if (mem_reserve((void **)&r->de, &r->decap, r->nde, sizeof *r->de) < 0)
+			return dm_errc(r->e, DM_ENOMEM, r->name, r->lineno, "out of memory");
+		d = &r->de[r->nde];
+		memset(d, 0, sizeof *d);
+		d->line = r->lineno;
+		if (int_field(r, 0, 8, "entity type", &v) < 0)
+			return -1;
+		d->type = (int)(v > 0 && v < 10000 ? v : -1);
+		if (int_field(r, 8, 8, "parameter data pointer", &d->pointer) < 0 ||
+		    int_field(r, 48, 8, "transformation matrix pointer", &d->transform) < 0)
+			return -1;
+		for (k = 0; k < 8; k++)
+			if (r->line[64 + k] != ' ' && (r->line[64 + k] < '0' || r->line[64 + k] > '9'))
+				return dm_errf(r->e, r->name, r->lineno,
+				    "status '%.8s' is not 8 digits", r->line + 64);
+		d->subord = (r->line[66] == ' ' ? 0 : r->line[66] - '0') * 10 +
+		    (r->line[67] == ' ' ? 0 : r->line[67] - '0');
+		d->use = (r->line[68] == ' ' ? 0 : r->line[68] - '0') * 10 +
+		    (r->line[69] == ' ' ? 0 : r->line[69] - '0');
+		if (d->type < 0)
+			return dm_errf(r->e, r->name, r->lineno, "entity type %ld", v);
+		if (d->pointer < 1)
+			return dm_errf(r->e, r->name, r->lineno,
+			    "parameter data pointer %ld: parameter lines count from 1", d->pointer);
+		return 0;
+	}
+	d = &r->de[r->nde];
+	if (int_field(r, 0, 8, "entity type", &type2) < 0 ||
+	    int_field(r, 24, 8, "parameter line count", &d->count) < 0 ||
+	    int_field(r, 32, 8, "form number", &v) < 0)
+		return -1;
+	d->form = (int)(v >= 0 && v < 100 ? v : -1);
+	if (type2 != d->type)
+		return dm_errf(r->e, r->name, r->lineno,
+		    "entity type %ld, the line before says %d", type2, d->type);
+	if (d->form < 0)
+		return dm_errf(r->e, r->name, r->lineno, "form number %ld", v);
+	if (d->count < 1)
+		return dm_errf(r->e, r->name, r->lineno, "parameter line count %ld", d->count);
+	for (k = 0; k < 8 && r->line[56 + k] == ' '; k++)
+		;
+	memcpy(d->label, r->line + 56 + k, (size_t)(8 - k));
+	d->label[8 - k] = '\0';
+	r->nde++;
+	return 0;
+}
+
+/* ---- parameter data: streamed a line at a time into r->pa ---- */
+
+/* The entity types read, and how many parameters to keep before the type is known. */
+static int
+wanted(const struct de *d)
+{
+	return d->type == 126 || d->type == 128 || d->type == 110 || d->type == 100 ||
+	    d->type == 124 || (d->type == 406 && d->form == 15);
+}
+
+static int
+push_value(struct reader *r, double x)
+{
+	struct params *pa = &r->pa;
+
+	if (pa->n >= pa->limit)
+		return dm_errf(r->e, r->name, r->lineno,
+		    "entity %d at D%ld: more parameters than its counts give",
+		    r->de[r->cur].type, 2 * r->cur + 1);
+	if (mem_reserve((void **)&pa->v, &pa->cap, pa->n, sizeof *pa->v) < 0)
+		return dm_errc(r->e, DM_ENOMEM, r->name, r->lineno, "out of memory");
+	pa->v[pa->n++] = x;
+	return 0;
+}
+
+/* A parameter's text done: a number (D or E exponent), or null (0). */
+static int
+end_token(struct reader *r)
+{
+	struct params *pa = &r->pa;
+	char *t = pa->tok;
+	int n = pa->ntok, k;
+	double x = 0;
+
+	while (n > 0 && t[n - 1] == ' ')
+		n--;
+	for (k = 0; k < n && t[k] == ' '; k++)
+		;
+	pa->ntok = 0;
+	if (pa->after_holl) {
+		pa->after_holl = 0;
+		if (k < n)
+			return dm_errf(r->e, r->name, r->lineno,
+			    "entity at D%ld: a string is followed by '%.*s', not a delimiter",
+			    2 * r->cur + 1, n - k, t + k);
+		return push_value(r, NAN);
+	}
+	t[n] = '\0';
+	for (int i = k; i < n; i++)
+		if (t[i] == 'D' || t[i] == 'd')
+			t[i] = 'E';
+	if (k < n && num_parse(t + k, (size_t)(n - k), &x) != NUM_OK)
+		return dm_errf(r->e, r->name, r->lineno,
+		    "entity at D%ld: parameter '%s' is not a number", 2 * r->cur + 1, t + k);
+	return push_value(r, x);
+}
+
+/* The digits of the token so far followed by H: a string of that many. */
+static int
+begin_string(struct reader *r)
+{
+	struct params *pa = &r->pa;
+	long cnt = 0;
+	int k = 0;
+
+	while (k < pa->ntok && pa->tok[k] == ' ')
+		k++;
+	if (k == pa->ntok)
+		return 0;
+	for (; k < pa->ntok; k++) {
+		if (pa->tok[k] < '0' || pa->tok[k] > '9' || cnt > 100000000L)
+			return 0;
+		cnt = 10 * cnt + (pa->tok[k] - '0');
+	}
+	pa->holl = cnt;
+	pa->in_holl = 1;
+	pa->nstr = pa->str[0] = 0;
+	pa->ntok = 0;
+	return 1;
+}
+
+/* Columns 1-64 of a parameter line of entity r->cur. */
+static int
+param_text(struct reader *r, const char *s, int n)
+{
+	struct params *pa = &r->pa;
+	int i;
+
+	for (i = 0; i < n && !pa->ended; i++) {
+		char c = s[i];
+
+		if (pa->in_holl) {
+			if (pa->holl-- > 0) {
+				if (pa->nstr < DM_MAXNAME && pa->n == 1)
+					pa->str[pa->nstr++] = c, pa->str[pa->nstr] = '\0';
+				if (pa->holl == 0)
+					pa->in_holl = 0, pa->after_holl = 1;
+				continue;
+			}
+			pa->in_holl = 0, pa->after_holl = 1;
+		}
+		if (c == r->pdelim || c == r->rdelim) {
+			if (end_token(r) < 0)
+				return -1;
+			pa->ended = c == r->rdelim;
+		} else if (c == 'H' && !pa->after_holl && begin_string(r)) {
+			if (pa->holl == 0)
+				pa->in_holl = 0, pa->after_holl = 1;
+		} else if (pa->ntok == MAXTOK)
+			return dm_errf(r->e, r->name, r->lineno,
+			    "entity at D%ld: a parameter of more than %d characters",
+			    2 * r->cur + 1, MAXTOK);
+		else
+			pa->tok[pa->ntok++] = c;
+	}
+	return 0;
+}
+
+/* The file's line of value k of the entity being read. */
+static long
+value_line(const struct reader *r, size_t k)
+{
+	const struct params *pa = &r->pa;
+	long lo = 0, hi = pa->nline - 1, mid;
+
+	while (lo < hi) {
+		mid = (lo + hi + 1) / 2;
+		if ((size_t)pa->vline[mid] <= k)
+			lo = mid;
+		else
+			hi = mid - 1;
+	}
+	return pa->first + lo;
+}
+
+/* Value k as an integer from min to max, named what in the message. */
+static int
+int_value(struct reader *r, size_t k, long min, long max, const char *what, long *v)
+{
+	double x = r->pa.v[k];
+	struct de *d = &r->de[r->cur];
+
+	if (!(x >= (double)min && x <= (double)max && x == floor(x)))
+		return dm_errf(r->e, r->name, value_line(r, k),
+		    "entity %d at D%ld: %s %s, not a whole number from %ld to %ld",
+		    d->type, 2 * r->cur + 1, what, isnan(x) ? "(a string)" : num_text(x).s,
+		    min, max);
+	*v = (long)x;
+	return 0;
+}
+
+/*
+ * Once an entity's counts are read (after value k of the header), the
+ * number of parameters it may have: its data and the pointers after it.
+ */
+static int
+header_done(struct reader *r)
+{
+	struct params *pa = &r->pa;
+	int type = r->de[r->cur].type;
+	long K, M, K2, M2;
+
+	if (pa->header)
+		return 0;
+	if (type == 126 && pa->n >= 3) {
+		pa->header = 1;
+		if (int_value(r, 1, 1, DM_MAXCP - 1, "K (the last control point's index)", &K) < 0 ||
+		    int_value(r, 2, 1, DM_MAXDEG, "degree M", &M) < 0)
+			return -1;
+		pa->limit = (size_t)(5 * K + M + 18 + BACKPTRS);
+	} else if (type == 128 && pa->n >= 5) {
+		pa->header = 1;
+		if (int_value(r, 1, 1, DM_MAXCP - 1, "K1", &K) < 0 ||
+		    int_value(r, 2, 1, DM_MAXCP - 1, "K2", &K2) < 0 ||
+		    int_value(r, 3, 1, DM_MAXDEG, "degree M1", &M) < 0 ||
+		    int_value(r, 4, 1, DM_MAXDEG, "degree M2", &M2) < 0)
+			return -1;
+		if ((K + 1) > DM_MAXCP / (K2 + 1))
+			return dm_errc(r->e, DM_ELIMIT, r->name, value_line(r, 2),
+			    "entity 128 at D%ld: a net of %ld x %ld control points, more than %ld",
+			    2 * r->cur + 1, K + 1, K2 + 1, (long)DM_MAXCP);
+		pa->limit = (size_t)(4 * (K + 1) * (K2 + 1) + K + M + K2 + M2 + 18 + BACKPTRS);
+	}
+	return 0;
+}
+
+static int entity_end(struct reader *r, long last);
+
+/* A parameter line of the entity whose directory line is de. */
+static int
+entity_line(struct reader *r, long de)
+{
+	struct params *pa = &r->pa;
+	long idx = (de - 1) / 2;
+
+	if (de < 1 || de % 2 == 0 || idx >= (long)r->nde)
+		return dm_errf(r->e, r->name, r->lineno,
+		    "directory pointer %ld names no entity (there are %zu)", de, r->nde);
+	if (idx != r->cur) {
+		struct de *d = &r->de[idx];
+
+		if (r->cur >= 0 && entity_end(r, r->nsect[3] - 1) < 0)
+			return -1;
+		if (d->seen)
+			return dm_errf(r->e, r->name, r->lineno,
+			    "entity at D%ld has parameter lines before this one", de);
+		if (d->pointer != r->nsect[3])
+			return dm_errf(r->e, r->name, r->lineno,
+			    "entity at D%ld: its parameter data begins at P%ld, its directory entry says P%ld",
+			    de, r->nsect[3], d->pointer);
+		d->seen = 1;
+		r->cur = idx;
+		r->curfirst = r->nsect[3];
+		free(pa->v);
+		free(pa->vline);
+		memset(pa, 0, sizeof *pa);
+		pa->limit = 16 + BACKPTRS;
+		pa->first = r->lineno;
+	}
+	if (!wanted(&r->de[r->cur]))
+		return 0;
+	if (mem_reserve((void **)&pa->vline, (size_t *)&pa->linecap, (size_t)pa->nline,
+	    sizeof *pa->vline) < 0)
+		return dm_errc(r->e, DM_ENOMEM, r->name, r->lineno, "out of memory");
+	pa->vline[pa->nline++] = (long)pa->n;
+	if (param_text(r, r->line, 64) < 0)
+		return -1;
+	return header_done(r);
+}
+
+/* ---- the entities, converted ---- */
+
+/* Room for one more object in the document, zeroed, its entity noted. */
+static struct dm_object *
+new_object(struct reader *r, enum dm_obj_kind kind)
+{
+	struct dm_doc *doc = r->doc;
+	struct dm_object *ob;
+
+	if (doc->nobj == INT_MAX ||
+	    mem_reserve((void **)&doc->obj, &r->objcap, (size_t)doc->nobj, sizeof *doc->obj) < 0) {
+		dm_errc(r->e, DM_ENOMEM, r->name, r->pa.first, "out of memory");
+		return NULL;
+	}
+	ob = &doc->obj[doc->nobj];
+	memset(ob, 0, sizeof *ob);
+	ob->kind = kind;
+	ob->head.file = r->name;
+	ob->head.line = r->pa.first;
+	return ob;
+}
+
+static int
+nomem(struct reader *r)
+{
+	return dm_errc(r->e, DM_ENOMEM, r->name, r->pa.first, "out of memory");
+}
+
+/*
+ * The entity's parameters after its data (from value need on): none, or
+ * opt more (126's normal), or those and the associativity and property
+ * pointers (NV, NV pointers, NP, NP pointers).  *props gets the index of
+ * the property pointers, *nprops their number.  -1 for any other count.
+ */
+static int
+tail(struct reader *r, size_t need, size_t opt, size_t *props, long *nprops)
+{
+	struct params *pa = &r->pa;
+	struct de *d = &r->de[r->cur];
+	size_t k;
+	long nv = 0, np = 0;
+
+	*props = 0;
+	*nprops = 0;
+	for (k = 1; k < need && k < pa->n; k++)
+		if (isnan(pa->v[k]))
+			return dm_errf(r->e, r->name, value_line(r, k),
+			    "entity %d at D%ld: parameter %zu is a string, not a number",
+			    d->type, 2 * r->cur + 1, k);
+	if (pa->n == need || pa->n == need + opt)
+		return 0;
+	k = need + opt;
+	if (pa->n >= k + 2 && int_value(r, k, 0, BACKPTRS, "NV", &nv) == 0 &&
+	    pa->n >= k + 2 + (size_t)nv &&
+	    int_value(r, k + 1 + (size_t)nv, 0, BACKPTRS, "NP", &np) == 0 &&
+	    pa->n == k + 2 + (size_t)(nv + np)) {
+		*props = k + 2 + (size_t)nv;
+		*nprops = np;
+		return 0;
+	}
+	return dm_errf(r->e, r->name, pa->first,
+	    "entity %d at D%ld: %zu parameters where its counts give %zu%s",
+	    d->type, 2 * r->cur + 1, pa->n, need, opt ? " (or 3 more, the normal)" : "");
+}
+
+/* The first name property among the entity's property pointers. */
+static void
+name_pointer(struct reader *r, size_t props, long nprops, long *namede)
+{
+	long k, p;
+
+	*namede = 0;
+	for (k = 0; k < nprops; k++) {
+		p = (long)r->pa.v[props + (size_t)k];
+		if (p >= 1 && p % 2 == 1 && (p - 1) / 2 < (long)r->nde &&
+		    r->de[(p - 1) / 2].type == 406 && r->de[(p - 1) / 2].form == 15) {
+			*namede = p;
+			return;
+		}
+	}
+}
+
+/* knots_check, its message said of the entity. */
+static int
+knots(struct reader *r, int n, int p, const double *U, size_t at)
+{
+	char msg[sizeof r->e->msg];
+	size_t k;
+
+	if (knots_check(n, p, U, r->e, r->name, value_line(r, at)) == 0)
+		return 0;
+	k = (size_t)snprintf(msg, sizeof msg, "entity %d at D%ld: ", r->de[r->cur].type,
+	    2 * r->cur + 1);
+	if (k < sizeof msg) {
+		memcpy(msg + k, r->e->msg, sizeof msg - k - 1);
+		msg[sizeof msg - 1] = '\0';
+	}
+	memcpy(r->e->msg, msg, sizeof msg);
+	return -1;
+}
+
+/* Weights: each > 0; the object rational unless all are 1. */
+static int
+weights(struct reader *r, size_t at, size_t n, double *P, int *rational)
+{
+	size_t i;
+	double w;
+
+	*rational = 0;
+	for (i = 0; i < n; i++) {
+		w = r->pa.v[at + i];
+		if (!(w > 0))
+			return dm_errf(r->e, r->name, value_line(r, at + i),
+			    "entity %d at D%ld: weight %s <= 0", r->de[r->cur].type,
+			    2 * r->cur + 1, num_text(w).s);
+		P[4 * i + 3] = w;
+		*rational |= w != 1;
+	}
+	return 0;
+}
+
+/*
+ * The parameter range [a, b] of the entity against its knots' domain
+ * [lo, hi]: the same (to 1e-9 of its length, what a writer's rounding
+ * leaves), or a warning that the whole is read; outside it an error.
+ */
+static int
+range(struct reader *r, size_t k, double a, double b, double lo, double hi)
+{
+	double tol = 1e-9 * (hi - lo);
+
+	if (!(a < b) || a < lo - tol || b > hi + tol)
+		return dm_errf(r->e, r->name, value_line(r, k),
+		    "entity %d at D%ld: parameter range [%s, %s] outside the knots' domain [%s, %s]",
+		    r->de[r->cur].type, 2 * r->cur + 1, num_text(a).s, num_text(b).s,
+		    num_text(lo).s, num_text(hi).s);
+	if (a > lo + tol || b < hi - tol)
+		r->de[r->cur].skipped = 2;	/* read whole: said once the file is read */
+	return 0;
+}
+
+/* Entity 126: K M PROP1-4, knots, weights, points, V0 V1 [normal]. */
+static int
+read_126(struct reader *r)
+{
+	const double *v = r->pa.v;
+	long K = (long)v[1], M = (long)v[2];
+	size_t n = (size_t)K + 1, kn = 7, w = kn + n + (size_t)M + 1, pt = w + n;
+	size_t need = pt + 3 * n + 2, props, i;
+	struct dm_object *ob;
+	struct dm_curve *c;
+	long np;
+
+	if (tail(r, need, 3, &props, &np) < 0)
+		return -1;
+	if (K < M)
+		return dm_errf(r->e, r->name, r->pa.first,
+		    "entity 126 at D%ld: %ld control points, degree %ld needs %ld",
+		    2 * r->cur + 1, K + 1, M, M + 1);
+	if ((ob = new_object(r, DM_OBJ_CURVE)) == NULL)
+		return -1;
+	c = &ob->curve;
+	if (curve_alloc(c, (int)n, (int)M, NULL) < 0)
+		return nomem(r);
+	r->doc->nobj++;
+	r->de[r->cur].obj = r->doc->nobj;
+	memcpy(c->U, v + kn, (n + (size_t)M + 1) * sizeof *c->U);
+	if (knots(r, c->n, c->p, c->U, kn) < 0 ||
+	    weights(r, w, n, c->P, &c->rational) < 0)
+		return -1;
+	for (i = 0; i < n; i++)
+		memcpy(c->P + 4 * i, v + pt + 3 * i, 3 * sizeof *c->P);
+	name_pointer(r, props, np, &r->de[r->cur].namede);
+	return range(r, pt + 3 * n, v[pt + 3 * n], v[pt + 3 * n + 1], curve_tmin(c),
+	    curve_tmax(c));
+}
+
+/*
+ * Entity 128: K1 K2 M1 M2 PROP1-5, knots S and T, weights and points (u
+ * index fastest), U0 U1 V0 V1; into dm's net, v index fastest.
+ */
+static int
+read_128(struct reader *r)
+{
+	const double *v = r->pa.v;
+	long K1 = (long)v[1], K2 = (long)v[2], M1 = (long)v[3], M2 = (long)v[4];
+	size_t nu = (size_t)K1 + 1, nv = (size_t)K2 + 1, s = 10;
+	size_t t = s + nu + (size_t)M1 + 1, w = t + nv + (size_t)M2 + 1, pt = w + nu * nv;
+	size_t need = pt + 3 * nu * nv + 4, props, i, j, k;
+	struct dm_object *ob;
+	struct dm_surface *f;
+	double *W;
+	long np;
+	int rational;
+
+	if (tail(r, need, 0, &props, &np) < 0)
+		return -1;
+	if (K1 < M1 || K2 < M2)
+		return dm_errf(r->e, r->name, r->pa.first,
+		    "entity 128 at D%ld: %ld x %ld control points, degrees %ld %ld need %ld x %ld",
+		    2 * r->cur + 1, K1 + 1, K2 + 1, M1, M2, M1 + 1, M2 + 1);
+	if ((ob = new_object(r, DM_OBJ_SURFACE)) == NULL)
+		return -1;
+	f = &ob->surface;
+	if (surface_alloc(f, (int)nu, (int)nv, (int)M1, (int)M2, NULL) < 0)
+		return nomem(r);
+	r->doc->nobj++;
+	r->de[r->cur].obj = r->doc->nobj;
+	memcpy(f->U, v + s, (nu + (size_t)M1 + 1) * sizeof *f->U);
+	memcpy(f->V, v + t, (nv + (size_t)M2 + 1) * sizeof *f->V);
+	if (knots(r, f->nu, f->p, f->U, s) < 0 ||
+	    knots(r, f->nv, f->q, f->V, t) < 0)
+		return -1;
+	/* the weights in IGES's order first, then moved with the points */
+	if ((W = malloc(4 * nu * nv * sizeof *W)) == NULL)
+		return nomem(r);
+	rational = weights(r, w, nu * nv, W, &f->rational);
+	for (j = 0; j < nv && rational == 0; j++)
+		for (i = 0; i < nu; i++) {
+			k = j * nu + i;
+			memcpy(f->P + 4 * (i * nv + j), v + pt + 3 * k, 3 * sizeof *f->P);
+			f->P[4 * (i * nv + j) + 3] = W[4 * k + 3];
+		}
+	free(W);
+	if (rational < 0)
+		return -1;
+	name_pointer(r, props, np, &r->de[r->cur].namede);
+	k = pt + 3 * nu * nv;
+	if (range(r, k, v[k], v[k + 1], surface_umin(f), surface_umax(f)) < 0)
+		return -1;
+	return range(r, k + 2, v[k + 2], v[k + 3], surface_vmin(f), surface_vmax(f));
+}
+
+/* A curve of degree p, n points, on [0, 1] knots U, for 110 and 100. */
+static struct dm_curve *
+new_curve(struct reader *r, int n, int p)
+{
+	struct dm_object *ob;
+
+	if ((ob = new_object(r, DM_OBJ_CURVE)) == NULL)
+		return NULL;
+	if (curve_alloc(&ob->curve, n, p, NULL) < 0) {
+		nomem(r);
+		return NULL;
+	}
+	r->doc->nobj++;
+	r->de[r->cur].obj = r->doc->nobj;
+	return &ob->curve;
+}
+
+/* Entity 110 form 0, the segment from (X1, Y1, Z1) to (X2, Y2, Z2). */
+static int
+read_110(struct reader *r)
+{
+	static const double U[4] = { 0, 0, 1, 1 };
+	struct dm_curve *c;
+	size_t props;
+	long np;
+	int k;
+
+	if (tail(r, 7, 0, &props, &np) < 0 || (c = new_curve(r, 2, 1)) == NULL)
+		return -1;
+	memcpy(c->U, U, sizeof U);
+	for (k = 0; k < 3; k++) {
+		c->P[k] = r->pa.v[1 + k];
+		c->P[4 + k] = r->pa.v[4 + k];
+	}
+	c->P[3] = c->P[7] = 1;
+	name_pointer(r, props, np, &r->de[r->cur].namede);
+	return 0;
+}
+
+/*
+ * Entity 100, the arc about (X1, Y1) at z = ZT from (X2, Y2)
+ * counterclockwise to the direction of (X3, Y3) (the whole circle when
+ * they are the same), as the rational quadratic of The NURBS Book A7.1:
+ * one to four arcs of at most 90 degrees, each with its middle point at
+ * the tangents' intersection, weight cos of half its angle; knots on
+ * [0, 1], doubled between the arcs.
+ */
+static int
+read_100(struct reader *r)
+{
+	const double *v = r->pa.v;
+	double z = v[1], cx = v[2], cy = v[3], rad, a0, a1, da, ang, w, d;
+	struct dm_curve *c;
+	size_t props;
+	long np;
+	int narcs, i, k;
+
+	if (tail(r, 8, 0, &props, &np) < 0)
+		return -1;
+	rad = hypot(v[4] - cx, v[5] - cy);
+	if (!(rad > 0) || !isfinite(rad))
+		return dm_errf(r->e, r->name, r->pa.first,
+		    "entity 100 at D%ld: the arc's start is its centre", 2 * r->cur + 1);
+	a0 = atan2(v[5] - cy, v[4] - cx);
+	a1 = atan2(v[7] - cy, v[6] - cx);
+	if (a1 <= a0 || (v[6] == v[4] && v[7] == v[5]))
+		a1 += 2 * PI;
+	narcs = (int)ceil((a1 - a0) / (PI / 2) - 1e-12);
+	narcs = narcs < 1 ? 1 : narcs > 4 ? 4 : narcs;
+	da = (a1 - a0) / narcs;
+	w = cos(da / 2);
+	if ((c = new_curve(r, 2 * narcs + 1, 2)) == NULL)
+		return -1;
+	for (k = 0; k < 3; k++)
+		c->U[k] = 0, c->U[2 * narcs + 1 + k] = 1;
+	for (i = 1; i < narcs; i++)
+		c->U[2 * i + 1] = c->U[2 * i + 2] = (double)i / narcs;
+	for (i = 0; i <= 2 * narcs; i++) {
+		ang = a0 + da * i / 2;
+		d = i % 2 ? rad / w : rad;
+		c->P[4 * i] = cx + d * cos(ang);
+		c->P[4 * i + 1] = cy + d * sin(ang);
+		c->P[4 * i + 2] = z;
+		c->P[4 * i + 3] = i % 2 ? w : 1;
+	}
+	c->P[0] = v[4];
+	c->P[1] = v[5];
+	c->rational = 1;
+	name_pointer(r, props, np, &r->de[r->cur].namede);
+	return 0;
+}
+
+/* Entity 124: R11 R12 R13 T1 R21 ... T3, kept for the entities it moves. */
+static int
+read_124(struct reader *r)
+{
+	struct de *d = &r->de[r->cur];
+	size_t props;
+	long np;
+
+	if (tail(r, 13, 0, &props, &np) < 0)
+		return -1;
+	if ((d->matrix = malloc(12 * sizeof *d->matrix)) == NULL)
+		return nomem(r);
+	memcpy(d->matrix, r->pa.v + 1, 12 * sizeof *d->matrix);
+	return 0;
+}
+
+/* Entity 406 form 15: NP, the name (the first string, kept up to 200 bytes). */
+static int
+read_406(struct reader *r)
+{
+	struct de *d = &r->de[r->cur];
+	int k;
+
+	if (r->pa.n < 3 || !isnan(r->pa.v[2]) || r->pa.nstr == 0)
+		return 0;
+	if ((d->name = strdup(r->pa.str)) == NULL)
+		return nomem(r);
+	/* a dm(5) name is one token, no comment */
+	for (k = 0; d->name[k] != '\0'; k++)
+		if ((unsigned char)d->name[k] <= ' ' || d->name[k] == '#' || d->name[k] == 0x7f)
+			d->name[k] = '_';
+	return 0;
+}
+
+/* The entity whose parameter lines end at line last of the section. */
+static int
+entity_end(struct reader *r, long last)
+{
+	struct de *d = &r->de[r->cur];
+	struct params *pa = &r->pa;
+	long de = 2 * r->cur + 1;
+
+	if (last - r->curfirst + 1 != d->count)
+		return dm_errf(r->e, r->name, pa->first,
+		    "entity at D%ld has %ld parameter lines, its directory entry says %ld",
+		    de, last - r->curfirst + 1, d->count);
+	if (!wanted(d) || (d->type == 126 && d->use == 5) || (d->type == 110 && d->form != 0)) {
+		d->skipped = 1;
+		return 0;
+	}
+	if (pa->in_holl)
+		return dm_errf(r->e, r->name, pa->first,
+		    "entity at D%ld: a string runs %ld characters past its parameter data",
+		    de, pa->holl);
+	if (!pa->ended)
+		return dm_errf(r->e, r->name, pa->first,
+		    "entity at D%ld: its parameter data does not end in '%c'", de, r->rdelim);
+	if (pa->n == 0 || pa->v[0] != d->type)
+		return dm_errf(r->e, r->name, pa->first,
+		    "entity at D%ld is type %d, its parameter data says %s", de, d->type,
+		    pa->n == 0 || isnan(pa->v[0]) ? "nothing" : num_text(pa->v[0]).s);
+	switch (d->type) {
+	case 126:
+		return read_126(r);
+	case 128:
+		return read_128(r);
+	case 110:
+		return read_110(r);
+	case 100:
+		return read_100(r);
+	case 124:
+		return read_124(r);
+	default:
+		return read_406(r);
+	}
+}
+
+/* ---- the whole file ---- */
+
+/* The transformation matrices (124, chained) the entity d names, applied. */
+static int
+transform(struct reader *r, const struct de *d, struct dm_object *ob)
+{
+	const struct de *m;
+	double *P = ob->kind == DM_OBJ_CURVE ? ob->curve.P : ob->surface.P, x[3];
+	size_t n, i;
+	long t = d->transform;
+	int depth, k;
+
+	dm_obj_points(ob, &n);
+	for (depth = 0; t != 0; depth++, t = m->transform) {
+		if (t < 0 || t % 2 == 0 || (t - 1) / 2 >= (long)r->nde ||
+		    r->de[(t - 1) / 2].type != 124)
+			return dm_errf(r->e, r->name, d->line,
+			    "entity %d at D%ld: transformation matrix pointer %ld names no entity 124",
+			    d->type, (long)(d - r->de) * 2 + 1, t);
+		m = &r->de[(t - 1) / 2];
+		if (depth == MAXCHAIN || m->matrix == NULL)
+			return dm_errf(r->e, r->name, d->line,
+			    "entity %d at D%ld: transformation matrices chained more than %d deep",
+			    d->type, (long)(d - r->de) * 2 + 1, MAXCHAIN);
+		for (i = 0; i < n; i++) {
+			for (k = 0; k < 3; k++)
+				x[k] = m->matrix[4 * k] * P[4 * i] + m->matrix[4 * k + 1] * P[4 * i + 1] +
+				    m->matrix[4 * k + 2] * P[4 * i + 2] + m->matrix[4 * k + 3];
+			memcpy(P + 4 * i, x, sizeof x);
+		}
+	}
+	return 0;
+}
+
+/* The object's name: its name property's, or its label, as a dm(5) token. */
+static int
+set_name(struct reader *r, const struct de *d, struct dm_object *ob)
+{
+	const char *s = d->label;
+	char *t;
+	int k;
+
+	if (d->namede > 0 && r->de[(d->namede - 1) / 2].name != NULL)
+		s = r->de[(d->namede - 1) / 2].name;
+	if (*s == '\0')
+		return 0;
+	if ((t = strdup(s)) == NULL)
+		return dm_errc(r->e, DM_ENOMEM, r->name, d->line, "out of memory");
+	for (k = 0; t[k] != '\0'; k++)
+		if ((unsigned char)t[k] <= ' ' || t[k] == '#' || t[k] == 0x7f)
+			t[k] = '_';
+	ob->head.name = t;
+	return 0;
+}
+
+/* The warnings, in the directory's order. */
+static void
+warnings(struct reader *r, iges_warn_fn *warn, void *ctx)
+{
+	char msg[200];
+	size_t i;
+
+	for (i = 0; i < r->nde && warn != NULL; i++) {
+		const struct de *d = &r->de[i];
+
+		if (d->skipped == 0 || (d->skipped == 1 && d->type == 124) ||
+		    (d->skipped == 1 && d->type == 406 && d->form == 15))
+			continue;
+		if (d->skipped == 2)
+			snprintf(msg, sizeof msg,
+			    "entity %d at D%zu: its parameter range is inside its knots' domain: read whole",
+			    d->type, 2 * i + 1);
+		else if (d->type == 126)
+			snprintf(msg, sizeof msg,
+			    "entity 126 at D%zu skipped: a curve in a surface's parameter space",
+			    2 * i + 1);
+		else
+			snprintf(msg, sizeof msg, "entity %d (form %d) at D%zu skipped", d->type,
+			    d->form, 2 * i + 1);
+		warn(ctx, r->name, d->line, msg);
+	}
+}
+
+/*
+ * After the Terminate line: every entry's parameter data was there; the
+ * matrices and names applied; the objects put in the directory's order.
+ */
+static int
+finish(struct reader *r)
+{
+	struct dm_object *obj;
+	size_t i;
+	int n = 0;
+
+	for (i = 0; i < r->nde; i++) {
+		const struct de *d = &r->de[i];
+
+		if (!d->seen && d->pointer > r->nsect[3])
+			return dm_errf(r->e, r->name, d->line,
+			    "entity at D%zu: parameter pointer P%ld is past the end (%ld parameter lines)",
+			    2 * i + 1, d->pointer, r->nsect[3]);
+		if (!d->seen)
+			return dm_errf(r->e, r->name, d->line,
+			    "entity at D%zu: no parameter line points back to it", 2 * i + 1);
+	}
+	for (i = 0; i < r->nde; i++) {
+		const struct de *d = &r->de[i];
+
+		if (d->obj != 0 && (transform(r, d, &r->doc->obj[d->obj - 1]) < 0 ||
+		    set_name(r, d, &r->doc->obj[d->obj - 1]) < 0))
+			return -1;
+	}
+	if (r->doc->nobj == 0)
+		return 0;
+	if ((obj = malloc((size_t)r->doc->nobj * sizeof *obj)) == NULL)
+		return dm_errc(r->e, DM_ENOMEM, r->name, r->lineno, "out of memory");
+	for (i = 0; i < r->nde; i++)
+		if (r->de[i].obj != 0)
+			obj[n++] = r->doc->obj[r->de[i].obj - 1];
+	free(r->doc->obj);
+	r->doc->obj = obj;
+	return 0;
+}
+
+/* The Terminate line: its counts are the sections'. */
+static int
+terminate(struct reader *r)
+{
+	long v;
+	int k;
+
+	for (k = 0; k < 4; k++) {
+		if (r->line[8 * k] != sections[k] || int_field(r, 8 * k + 1, 7, "count", &v) < 0)
+			return dm_errf(r->e, r->name, r->lineno,
+			    "terminate line: columns %d-%d are not '%c' and a count", 8 * k + 1,
+			    8 * k + 8, sections[k]);
+		if (v != r->nsect[k])
+			return dm_errf(r->e, r->name, r->lineno,
+			    "terminate line counts %ld %c lines, the file has %ld", v, sections[k],
+			    r->nsect[k]);
+	}
+	return 0;
+}
+
+/* One line of the file, by its section. */
+static int
+file_line(struct reader *r, int *gdone)
+{
+	long de;
+	int k;
+
+	if ((k = line_kind(r)) < 0)
+		return -1;
+	if (k >= 2 && !*gdone) {
+		*gdone = 1;
+		if (global(r) < 0)
+			return -1;
+	}
+	if (k == 3 && r->nsect[3] == 1 && r->nsect[2] % 2 == 1)
+		return dm_errf(r->e, r->name, r->lineno - 1,
+		    "directory entry without its second line");
+	switch (k) {
+	case 1:
+		return global_line(r);
+	case 2:
+		return directory_line(r);
+	case 3:
+		if (int_field(r, 64, 8, "directory pointer", &de) < 0)
+			return -1;
+		return entity_line(r, de);
+	case 4:
+		if (r->nsect[2] % 2 == 1)
+			return dm_errf(r->e, r->name, r->lineno - 1,
+			    "directory entry without its second line");
+		if (r->cur >= 0 && entity_end(r, r->nsect[3]) < 0)
+			return -1;
+		r->cur = -1;
+		return terminate(r) < 0 ? -1 : finish(r);
+	}
+	return 0;
+}
+
+static void
+reader_free(struct reader *r)
+{
+	size_t i;
+
+	for (i = 0; i < r->nde; i++) {
+		free(r->de[i].matrix);
+		free(r->de[i].name);
+	}
+	free(r->de);
+	free(r->global);
+	free(r->pa.v);
+	free(r->pa.vline);
+}
+
+int
+iges_read(FILE *f, const char *name, struct dm_doc *doc, iges_warn_fn *warn,
+    void *ctx, struct dm_err *e)
+{
+	struct reader r;
+	int rc, gdone = 0;
+
+	memset(&r, 0, sizeof r);
+	memset(doc, 0, sizeof *doc);
+	r.f = f;
+	r.name = name;
+	r.e = e;
+	r.doc = doc;
+	r.cur = -1;
+	doc->file = name;
+	while ((rc = read_line(&r)) > 0 && (rc = file_line(&r, &gdone)) == 0)
+		;
+	if (rc == 0 && r.sect != 4)
+		rc = dm_errf(e, name, r.lineno, "the file ends before its terminate line");
+	if (rc == 0)
+		warnings(&r, warn, ctx);
+	reader_free(&r);
+	if (rc < 0)
+		dm_doc_free(doc);
+	return rc < 0 ? -1 : 0;
 }
