@@ -721,7 +721,7 @@ struct params {
 	size_t n, cap, limit;
 	long *vline;		/* the values read before each of its lines */
 	long nline, linecap;
-	char str[DM_MAXNAME + 1];	/* the first string parameter, cut */
+	char str[DM_MAXNAME + 1];	/* parameter 2 when a string (406 form 15), cut */
 	int nstr;
 	char tok[MAXTOK + 1];	/* the parameter being read */
 	int ntok;
@@ -1059,7 +1059,7 @@ param_text(struct reader *r, const char *s, int n)
 
 		if (pa->in_holl) {
 			if (pa->holl-- > 0) {
-				if (pa->nstr < DM_MAXNAME && pa->n == 1)
+				if (pa->nstr < DM_MAXNAME && pa->n == 2)
 					pa->str[pa->nstr++] = c, pa->str[pa->nstr] = '\0';
 				if (pa->holl == 0)
 					pa->in_holl = 0, pa->after_holl = 1;
