@@ -98,11 +98,16 @@ entity() {
 		SOURCE_DATE_EPOCH=1765800000 "$BIN/dmiges" -U "$opt" -o "$T/x.igs" "$T/pot.dm"
 		sections G < "$T/x.igs" | params > "$T/g"
 		[ "$(wc -l < "$T/g")" -eq 26 ]
-		[ "$(sed -n 1p "$T/g")" = , ] && [ "$(sed -n 2p "$T/g")" = ";" ]
-		[ "$(sed -n 3p "$T/g")" = pot.dm ] && [ "$(sed -n 4p "$T/g")" = x.igs ]
-		[ "$(sed -n 14p "$T/g")" = "$flag" ] && [ "$(sed -n 15p "$T/g")" = "$name" ]
-		[ "$(sed -n 18p "$T/g")" = 20251215.120000 ] && [ "$(sed -n 25p "$T/g")" = 20251215.120000 ]
-		[ "$(sed -n 23p "$T/g")" = 11 ] && [ "$(sed -n 24p "$T/g")" = 0 ]
+		[ "$(sed -n 1p "$T/g")" = , ]
+		[ "$(sed -n 2p "$T/g")" = ";" ]
+		[ "$(sed -n 3p "$T/g")" = pot.dm ]
+		[ "$(sed -n 4p "$T/g")" = x.igs ]
+		[ "$(sed -n 14p "$T/g")" = "$flag" ]
+		[ "$(sed -n 15p "$T/g")" = "$name" ]
+		[ "$(sed -n 18p "$T/g")" = 20251215.120000 ]
+		[ "$(sed -n 25p "$T/g")" = 20251215.120000 ]
+		[ "$(sed -n 23p "$T/g")" = 11 ]
+		[ "$(sed -n 24p "$T/g")" = 0 ]
 	done
 	# the largest coordinate: the pot's rim is at y = 6
 	[ "$(sed -n 20p "$T/g")" = 6.00000000055713 ]
@@ -172,5 +177,6 @@ entity() {
 	# -o OUT left alone on failure
 	echo keep > "$T/out.igs"
 	run "$BIN/dmiges" -o "$T/out.igs" "$T/bad.dm"
-	[ "$status" -eq 1 ] && [ "$(cat "$T/out.igs")" = keep ]
+	[ "$status" -eq 1 ]
+	[ "$(cat "$T/out.igs")" = keep ]
 }

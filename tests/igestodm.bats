@@ -85,7 +85,8 @@ random() {
 
 @test "round trip: a rational object with all weights 1 comes back non-rational, the same numbers" {
 	printf 'curve\ndegree 1\ncp 0 0 0 1\ncp 1 0 0 1\nend\n' | "$BIN/dmiges" | "$BIN/igestodm" > "$T/o"
-	grep -qx 'cp 0 0 0' "$T/o" && grep -qx 'cp 1 0 0' "$T/o"
+	grep -qx 'cp 0 0 0' "$T/o"
+	grep -qx 'cp 1 0 0' "$T/o"
 }
 
 # igesfile: an IGES file of the entities on standard input, one a line
@@ -135,7 +136,9 @@ igesfile() {
 	sed -n 1,101p "$T/arcs" | awk '$2 < 1 - 1e-14 { exit 1 }'
 	sed -n 102,202p "$T/arcs" | max_within 'sqrt(($1 - 10)^2 + ($2 - 20)^2) - 2 + ($3 - 30)^2' 1e-13
 	"$BIN/dmeval" -t 0.5 "$T/h.dm" | awk NF | sed -n 2p | max_within 'sqrt(($1 - 1)^2 + ($2 - 3)^2 + ($3 - 0.5)^2)' 1e-15
-	grep -qx 'curve seg' "$T/h.dm" && grep -qx 'curve half' "$T/h.dm" && grep -qx 'curve circ' "$T/h.dm"
+	grep -qx 'curve seg' "$T/h.dm"
+	grep -qx 'curve half' "$T/h.dm"
+	grep -qx 'curve circ' "$T/h.dm"
 }
 
 @test "names: the 406 form 15 before the label; a parameter-space curve skipped" {
@@ -217,13 +220,15 @@ bad() {
 		printf "S%7dG%7dD%7dP%7d%40sT%7d\n", 1, 1, 2, n, "", 1 }' > "$T/big.igs"
 	[ "$(wc -c < "$T/big.igs")" -gt 100000000 ]
 	run --separate-stderr sh -c "$LIMIT exec timeout 60 '$BIN/igestodm' '$T/big.igs'"
-	[ "$status" -eq 0 ] && [ "$stderr" = "igestodm: $T/big.igs:3: entity 314 (form 0) at D1 skipped" ]
+	[ "$status" -eq 0 ]
+	[ "$stderr" = "igestodm: $T/big.igs:3: entity 314 (form 0) at D1 skipped" ]
 	rm "$T/big.igs"
 	# K claims 49999999 points, the data stops after a line
 	igesfile > "$T/claim.igs" <<-'EOF'
 	126 0 00000000 0 - 126,49999999,3,0,0,1,0,0.,0.,0.,0.,1.,1.,1.,1.;
 	EOF
 	run --separate-stderr sh -c "$LIMIT exec '$BIN/igestodm' '$T/claim.igs'"
-	[ "$status" -eq 1 ] && [ -z "$output" ]
+	[ "$status" -eq 1 ]
+	[ -z "$output" ]
 	[[ "$stderr" == *"claim.igs:5: entity 126 at D1: 15 parameters where its counts give 250000013"* ]]
 }

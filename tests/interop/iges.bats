@@ -27,7 +27,9 @@ setup() {
 	mkdir -p "$T/lib"
 	for l in TKTopTest TKXSDRAW TKXDEDRAW TKViewerTest TKDCAF TKDraw; do
 		f=$(ldconfig -p | awk -v l="lib$l.so" '$1 ~ "^" l { print $NF; exit }')
-		[ -n "$f" ] && [ ! -e "$(dirname "$f")/lib$l.so" ] && ln -sf "$f" "$T/lib/lib$l.so"
+		if [ -n "$f" ] && [ ! -e "$(dirname "$f")/lib$l.so" ]; then
+			ln -sf "$f" "$T/lib/lib$l.so"
+		fi
 	done
 	export LD_LIBRARY_PATH="$T/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 }
