@@ -1,13 +1,20 @@
 /*
- * iges.c - the IGES writer: a document's curves and surfaces as entities
- * 126 and 128 of an IGES 5.3 file and the reader.
+ * iges.c - IGES 5.3 files: the writer (a document's curves and surfaces
+ * as entities 126 and 128) and the reader.
  *
- * The Directory comes before the Parameter data it points into, so the
- * parameter data is laid out twice by the same code: a counting pass
- * that gives each entity its first line and its line count, then the
- * real pass.  Numbers are dm's shortest round-trip text with a decimal
- * point and an upper-case exponent, as IGES's real constants have them
- * ("1." "2.5E-07").
+ * Writer: the Directory comes before the Parameter data it points into,
+ * so the parameter data is laid out twice by the same code, a counting
+ * pass that gives each entity its first line and its line count, then
+ * the real pass.  Numbers are dm's shortest round-trip text with a
+ * decimal point and an upper-case exponent, as IGES's real constants
+ * have them ("1." "2.5E-07").
+ *
+ * Reader: one pass over the lines.  The Directory is kept (it is small);
+ * the Parameter data streams, a line at a time through a tokenizer that
+ * carries a Hollerith string across lines, and each entity is converted
+ * when its last line is read, so only the entity being read is held.
+ * What depends on other entities (matrices, names, the directory's
+ * order) is settled after the Terminate line.
  */
 #include <limits.h>
 #include <math.h>
