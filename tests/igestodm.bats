@@ -204,6 +204,8 @@ bad() {
 	echo "${one/126,1,1,/126,1.5,1,}" | igesfile | bad kfrac 5 "K (the last control point's index) 1.5"
 	echo "${one/126,1,1,/126,50000000,1,}" | igesfile | bad kbig 5 "not a whole number from 1 to 49999999"
 	echo "${one/126,1,1,/126,1,1,4H1234,}" | igesfile | bad str 5 "parameter 3 is a string"
+	echo '126 0 00000000 0 - 126,1;' | igesfile | bad few 5 "entity 126 at D1: 2 parameters, too few to hold its counts"
+	echo '128 0 00000000 0 - 128,1,1,1;' | igesfile | bad few128 5 "entity 128 at D1: 4 parameters, too few"
 	sed '9s/^126,/110,/' "$L" | bad ptype 9 "entity at D1 is type 126, its parameter data says 110"
 	echo "${one%0.,1.;}0.,2.;" | igesfile | bad range 5 "parameter range [0, 2] outside the knots' domain [0, 1]"
 	sed -E '5s/^(.{48}).{8}/\1       3/' "$L" |

@@ -1589,6 +1589,12 @@ entity_end(struct reader *r, long last)
 		return dm_errf(r->e, r->name, pa->first,
 		    "entity at D%ld is type %d, its parameter data says %s", de, d->type,
 		    pa->n == 0 || isnan(pa->v[0]) ? "nothing" : num_text(pa->v[0]).s);
+	if (header_done(r) < 0)
+		return -1;
+	if ((d->type == 126 || d->type == 128) && !pa->header)
+		return dm_errf(r->e, r->name, pa->first,
+		    "entity %d at D%ld: %zu parameters, too few to hold its counts", d->type,
+		    de, pa->n);
 	switch (d->type) {
 	case 126:
 		return read_126(r);
