@@ -135,6 +135,10 @@ demo: all
 face: all
 	@sh data/face/face.sh
 
+# The source's tests a-d of its face: fewer points, fewer sections, into out/.
+face-reduce: all
+	@sh data/face/reduce.sh
+
 # Tests against real third-party readers (ezdxf, rsvg-convert).
 interop: all
 	@sh tests/interop/run
@@ -146,7 +150,7 @@ figures: all
 clean:
 	rm -rf build build-* bin out
 
-.PHONY: numtab all check check-full layers print-toolcpp install uninstall dist distcheck lint bench demo face interop figures clean
+.PHONY: numtab all check check-full layers print-toolcpp install uninstall dist distcheck lint bench demo face face-reduce interop figures clean
 .SECONDARY: $(LIBOBJ) $(CLIOBJ) $(patsubst src/%.c, $(B)/%.o, $(TOOLSRC))
 
 # Hardening.  make asan: the tools and unit tests built with

@@ -124,6 +124,9 @@ if have data/face/face.ibl; then
 	sh data/face/face.sh "$tmp/face" > /dev/null || { echo "figures: make face failed" >&2; exit 1; }
 	cp "$tmp/face/face.svg" "$out/face.svg"
 	echo "figures: $out/face.svg"
+	sh data/face/reduce.sh "$tmp/face" > /dev/null || { echo "figures: make face-reduce failed" >&2; exit 1; }
+	cp "$tmp/face/face-reduce.svg" "$out/face-reduce.svg"
+	echo "figures: $out/face-reduce.svg"
 	made=$((made + 1))
 fi
 

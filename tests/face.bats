@@ -59,3 +59,26 @@ points() {
 	grep -q 'EOF' "$BATS_TEST_TMPDIR/out/face.dxf"
 	grep -q '<svg' "$BATS_TEST_TMPDIR/out/face.svg"
 }
+
+@test "make face-reduce: tests a-d and their naive forms, the nets, the table, DXF and SVG" {
+	[ -z "${DM_SANITIZED:-}" ] || skip "the same code as dmreduce.bats, 8 measured runs: too slow under the sanitizers"
+	: "${BIN:=$BATS_TEST_DIRNAME/../bin}"
+	O=$BATS_TEST_TMPDIR/out
+	BIN=$BIN run --separate-stderr sh "$F/reduce.sh" "$O"
+	[ "$status" -eq 0 ]
+	# the table: a header, a rule and 8 rows with the nets the tests name
+	[ "$(grep -c '^| [abcd]s\{0,1\} |' "$O/face-reduce.txt")" -eq 8 ]
+	for want in "a 19 x 20" "b 15 x 20" "c 29 x 13" "d 29 x 10" "as 19 x 20" "bs 15 x 20" "cs 29 x 13" "ds 29 x 10"; do
+		set -- $want
+		grep -q "^| $1 | .* | $2 x $4 |" "$O/face-reduce.txt"
+		grep -q "^size $2 $4\$" "$O/face-$1.dm"
+		grep -q 'EOF' "$O/face-$1.dxf"
+		grep -q '</svg>' "$O/face-$1.svg"
+	done
+	# every row's measured max within its bound, and both in cm below the face's size
+	awk -F' [|] ' '/^[|] [abcd]/ { if ($4 + 0 > $6 + 0 || $6 + 0 > 5) { print; bad = 1 } } END { exit bad }' "$O/face-reduce.txt"
+	# the naive way is never better than the projection here, in the largest distance
+	awk -F' [|] ' '/^[|] [abcd] / { m[$1] = $4 } /^[|] [abcd]s / { s[substr($1, 1, 3)] = $4 }
+	    END { for (k in m) if (s[k] + 0 < m[k] + 0) { print k; bad = 1 }; exit bad }' "$O/face-reduce.txt"
+	grep -c '<svg' "$O/face-reduce.svg" | grep -qx 6
+}

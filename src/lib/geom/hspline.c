@@ -430,27 +430,19 @@ largest(const struct hspline *E)
 	return d;
 }
 
-/*
- * Block i of H as a spline of its own, refined by r knots inside each
- * span when it is a curve on cross (a surface's row); without cross, the
- * one point of the block.
- */
+/* Block i of H as a curve of its own on cross (a surface's row), refined by r knots a span. */
 static int
 block_refined(const struct hspline *H, int i, const struct hs_cross *cross, int r,
     struct hspline *c, struct dm_err *e)
 {
 	struct hspline t = *H;
-	int k = cross ? H->k : 1, p = cross ? cross->p : 0;
 
 	t.k = 1;
-	if (hs_alloc(c, k, p, &t, e) < 0)
+	if (hs_alloc(c, H->k, cross->p, &t, e) < 0)
 		return -1;
-	if (cross)
-		memcpy(c->U, cross->U, sizeof *c->U * (size_t)(k + p + 1));
-	else
-		c->U[0] = 0, c->U[1] = 1;
+	memcpy(c->U, cross->U, sizeof *c->U * (size_t)(H->k + cross->p + 1));
 	memcpy(c->P, H->P + (size_t)HS_DIM(H) * (size_t)i, sizeof *c->P * (size_t)HS_DIM(H));
-	if (cross && refine_spans(c, r, e) < 0) {
+	if (refine_spans(c, r, e) < 0) {
 		hs_free(c);
 		return -1;
 	}
@@ -507,6 +499,10 @@ bound_of(const struct hspline *a, const struct hspline *b, const struct hspline 
 	int i, t, p = a->p, q = cross ? cross->p : 0, w = p + 1, rc = -1;
 
 	*d = 0;
+	if (!a->rational && cross == NULL) {
+		*d = largest(E);
+		return 0;
+	}
 	if (!a->rational) {
 		for (i = 0; i < E->n; i++) {
 			if (block_refined(E, i, cross, r, &c, e) < 0)
@@ -520,13 +516,21 @@ bound_of(const struct hspline *a, const struct hspline *b, const struct hspline 
 	memset(B, 0, sizeof B);
 	memset(F, 0, sizeof F);
 	for (i = 0; i < E->n; i++) {
-		hs_free(&A[i % w]);
-		hs_free(&B[i % w]);
-		hs_free(&F[i % w]);
-		if (block_refined(a, i, cross, r, &A[i % w], e) < 0 ||
-		    block_refined(b, i, cross, r, &B[i % w], e) < 0 ||
-		    block_refined(E, i, cross, r, &F[i % w], e) < 0)
-			goto done;
+		if (cross == NULL) {
+			/* a curve's blocks are single points: views, nothing to refine */
+			A[i % w].P = a->P + 4 * (size_t)i;
+			B[i % w].P = b->P + 4 * (size_t)i;
+			F[i % w].P = E->P + 4 * (size_t)i;
+			A[i % w].n = 1;
+		} else {
+			hs_free(&A[i % w]);
+			hs_free(&B[i % w]);
+			hs_free(&F[i % w]);
+			if (block_refined(a, i, cross, r, &A[i % w], e) < 0 ||
+			    block_refined(b, i, cross, r, &B[i % w], e) < 0 ||
+			    block_refined(E, i, cross, r, &F[i % w], e) < 0)
+				goto done;
+		}
 		if (i < p)
 			continue;
 		for (t = q; t < A[0].n; t++)
@@ -534,7 +538,7 @@ bound_of(const struct hspline *a, const struct hspline *b, const struct hspline 
 	}
 	rc = 0;
 done:
-	for (i = 0; i < w; i++) {
+	for (i = 0; i < w && cross != NULL; i++) {
 		hs_free(&A[i]);
 		hs_free(&B[i]);
 		hs_free(&F[i]);
