@@ -192,6 +192,31 @@ vertices(struct dm_out *o, const struct mesh_grid *g, int ply)
 }
 
 /*
+ * v >= 0 in decimal before end: its first byte.  The faces' numbers are
+ * most of an OBJ or PLY file, and snprintf took half of the time of
+ * writing one.
+ */
+static char *
+decimal(char *end, long v)
+{
+	do
+		*--end = (char)('0' + v % 10);
+	while ((v /= 10) > 0);
+	return end;
+}
+
+/* The text of v at p: the byte after it. */
+static char *
+put_decimal(char *p, long v)
+{
+	char num[24], *d = decimal(num + sizeof num, v);
+	size_t len = (size_t)(num + sizeof num - d);
+
+	memcpy(p, d, len);
+	return p + len;
+}
+
+/*
  * The triangles as OBJ "f v/vt/vn" (v numbered after vbase, vt and vn
  * after tbase) or PLY "3 a b c" (after vbase).
  */
@@ -199,24 +224,27 @@ static void
 faces(struct dm_out *o, const struct mesh_grid *g, int ply, long vbase, long tbase)
 {
 	long i, j, tri[2][3], at[2][3];
+	char line[2 + 3 * 3 * 25], *p;
 	int k, c, n;
 
 	for (i = 0; i < g->nu - 1; i++)
 		for (j = 0; j < g->nv - 1; j++) {
 			n = mesh_cell(g, i, j, tri, at);
 			for (k = 0; k < n; k++) {
-				out_str(o, ply ? "3" : "f");
+				p = line;
+				*p++ = ply ? '3' : 'f';
 				for (c = 0; c < 3; c++) {
-					out_char(o, ' ');
-					out_long(o, vbase + tri[k][c] + !ply);
+					*p++ = ' ';
+					p = put_decimal(p, vbase + tri[k][c] + !ply);
 					if (ply)
 						continue;
-					out_char(o, '/');
-					out_long(o, tbase + tri[k][c] + 1);
-					out_char(o, '/');
-					out_long(o, tbase + tri[k][c] + 1);
+					*p++ = '/';
+					p = put_decimal(p, tbase + tri[k][c] + 1);
+					*p++ = '/';
+					p = put_decimal(p, tbase + tri[k][c] + 1);
 				}
-				out_char(o, '\n');
+				*p++ = '\n';
+				out_bytes(o, line, (size_t)(p - line));
 			}
 		}
 }
