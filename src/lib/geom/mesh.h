@@ -63,13 +63,15 @@ double mesh_size(const struct dm_surface *s);
  * with the ends exact, as dmeval -n puts them (nu, nv >= 2).  With tol >
  * 0 it is adaptive: the u parameters are the union of those the sampler
  * gives the u iso-curves at the ends and middles of the non-empty v knot
- * spans (each span first cut into q pieces, probed at the quarters,
- * halved at most MESH_MAXREFINE times while the curve is farther than
- * tol from the chord), sorted; the v parameters likewise.
+ * spans (each span first cut into p pieces, p the degree in u, probed at
+ * the quarters, halved at most MESH_MAXREFINE times while the curve is
+ * farther than tol from the chord), sorted; the v parameters likewise.
  *
  * The merges come from the net, to within MESH_MERGE of its size
- * (mesh_size): closed_u when U is clamped at both ends (so the boundary
- * curves u = umin and u = umax are the net's rows 0 and nu - 1) and those
+ * (mesh_size) in x, y and z, and of the larger weight in w: closed_u
+ * when U is clamped at both ends (the end knots of multiplicity p at
+ * least, U_1 = U_p and U_nu = U_nu+p-1, so the boundary curves u = umin
+ * and u = umax are the curves of the net's rows 0 and nu - 1) and those
  * rows agree in x, y, z and w; a pole at a side whose knots are clamped
  * when its row (column) of control points is one point (x, y, z: the
  * weights do not move a point that all its control points share).

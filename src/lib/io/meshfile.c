@@ -1,9 +1,10 @@
 /*
  * meshfile.c - triangle meshes as Wavefront OBJ (v, vt, vn, f v/vt/vn,
  * l for curves), ASCII and binary STL, and ASCII PLY (Paul Bourke's
- * descriptions of the three formats; binary STL as 3D Systems' StereoLithography
- * Interface Specification: an 80-byte header, a 32-bit count, 50 bytes a
- * facet, little-endian).  What is written and why: meshfile.h.
+ * descriptions of the three formats; binary STL as 3D Systems'
+ * StereoLithography Interface Specification: an 80-byte header, a 32-bit
+ * count, 50 bytes a facet, little-endian).  What is written and why:
+ * meshfile.h.
  */
 #include <float.h>
 #include <limits.h>
