@@ -1,7 +1,6 @@
 /*
  * dmeval - evaluate curves and surfaces as plain columns.
  */
-#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -243,26 +242,14 @@ eval_object(struct dm_out *o, const struct dm_object *ob, const struct params *p
 		eval_surface(o, &ob->surface, pa);
 }
 
-/*
- * Points cannot overflow when max |P| * max w is well inside a double: a
- * curve or surface point is a convex combination of its control points,
- * and the homogeneous sums (w x, w) of A4.1 and A4.3 are bounded by
- * max w * max |P| and max w.  The dry run below is then not needed.
- */
+/* No point can overflow (extent_bounded): the dry run below is then not needed. */
 static int
 points_bounded(const struct dm_object *ob)
 {
-	struct dm_extent x = { { 0 }, { 0 }, 0 };
 	size_t n;
 	const double *P = dm_obj_points(ob, &n);
-	double maxp = 0, maxw;
-	int k;
 
-	extent_add(&x, 4, P, n, 4);
-	for (k = 0; k < 3; k++)
-		maxp = fmax(maxp, fmax(fabs(x.lo[k]), fabs(x.hi[k])));
-	maxw = fmax(0, x.hi[3]);
-	return maxw * maxp <= DBL_MAX / 16 && maxw <= DBL_MAX / 16;
+	return extent_bounded(P, n);
 }
 
 /*

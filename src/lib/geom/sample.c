@@ -4,6 +4,7 @@
  * per span), the distance from a chord, and the extent of points.  The
  * writers' polylines come from here: sample.h says how.
  */
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -315,4 +316,31 @@ sample_walk(const struct sample_src *f, const struct sample_opts *o,
 		}
 	}
 	return 0;
+}
+
+double
+extent_size(const double *P, size_t n)
+{
+	struct dm_extent x = { { 0 }, { 0 }, 0 };
+	double size = 0;
+	int k;
+
+	extent_add(&x, 3, P, n, 4);
+	for (k = 0; k < 3; k++)
+		size = fmax(size, x.hi[k] / 2 - x.lo[k] / 2);
+	return fmin(2 * size, DBL_MAX);
+}
+
+int
+extent_bounded(const double *P, size_t n)
+{
+	struct dm_extent x = { { 0 }, { 0 }, 0 };
+	double maxp = 0, maxw;
+	int k;
+
+	extent_add(&x, 4, P, n, 4);
+	for (k = 0; k < 3; k++)
+		maxp = fmax(maxp, fmax(fabs(x.lo[k]), fabs(x.hi[k])));
+	maxw = fmax(0, x.hi[3]);
+	return maxw * maxp <= DBL_MAX / 16 && maxw <= DBL_MAX / 16;
 }

@@ -46,6 +46,18 @@ void extent_add(struct dm_extent *x, int dim, const double *P, size_t n,
     size_t stride);
 
 /*
+ * Of n control points x y z w at P: the largest side of their box,
+ * measured in halves so that it does not overflow (DBL_MAX at most), the
+ * size a tolerance is compared with; and whether no point of the curve
+ * or surface can overflow: max |P| * max w well inside a double (a point
+ * is a convex combination of its control points, and the homogeneous
+ * sums of A4.1 and A4.3 are bounded by max w max |P| and max w), so that
+ * no point need be evaluated to know.  O(n).
+ */
+double extent_size(const double *P, size_t n);
+int extent_bounded(const double *P, size_t n);
+
+/*
  * The distance of x from the segment ab (from a when a = b), in the plane
  * (hypot: no overflow before the distance itself overflows) and in space
  * (the root of a sum of squares).  O(1).

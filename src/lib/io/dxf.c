@@ -96,20 +96,6 @@ span_params(const double *U, int n, int p, long per, long budget, double **t,
 	return 0;
 }
 
-/* The largest extent of the control polygon, in halves so as not to overflow. */
-static double
-curve_size(const struct dm_curve *c)
-{
-	struct dm_extent x = { { 0 }, { 0 }, 0 };
-	double size = 0;
-	int k;
-
-	extent_add(&x, 3, c->P, (size_t)c->n, 4);
-	for (k = 0; k < 3; k++)
-		size = fmax(size, x.hi[k] / 2 - x.lo[k] / 2);
-	return fmin(2 * size, DBL_MAX);
-}
-
 /*
  * A curve's polyline: per pieces per span (-n), or with -e the sampler's
  * chord-height halving from one piece per degree, tested at the quarters.
@@ -128,10 +114,10 @@ sample_curve(const struct dm_curve *c, const struct dxf_opts *opt,
 	 * past what doubles resolve (a full circle would already need 2e5):
 	 * refused at once rather than after sampling up to the budget.
 	 */
-	if (opt->tol > 0 && opt->tol < 1e-10 * curve_size(c))
+	if (opt->tol > 0 && opt->tol < 1e-10 * extent_size(c->P, (size_t)c->n))
 		return dm_errf(e, NULL, 0,
 		    "-e %s is below 1e-10 of the curve's size %s: use a larger tolerance",
-		    num_text(opt->tol).s, num_text(curve_size(c)).s);
+		    num_text(opt->tol).s, num_text(extent_size(c->P, (size_t)c->n)).s);
 	if (span_check(c->U, c->n, c->p, so.per, *b->budget, e) < 0)
 		return -1;
 	b->e = e;

@@ -21,26 +21,6 @@
 
 static const char *const fmtname[] = { "OBJ", "STL", "STL", "PLY" };
 
-/*
- * Points cannot overflow when max |P| * max w is well inside a double (a
- * point is a convex combination of its control points; the homogeneous
- * sums of A4.1 and A4.3 are bounded by max w max |P| and max w): then no
- * point need be evaluated to know.
- */
-static int
-bounded(const double *P, size_t n)
-{
-	struct dm_extent x = { { 0 }, { 0 }, 0 };
-	double maxp = 0, maxw;
-	int k;
-
-	extent_add(&x, 4, P, n, 4);
-	for (k = 0; k < 3; k++)
-		maxp = fmax(maxp, fmax(fabs(x.lo[k]), fabs(x.hi[k])));
-	maxw = fmax(0, x.hi[3]);
-	return maxw * maxp <= DBL_MAX / 16 && maxw <= DBL_MAX / 16;
-}
-
 static int
 finite3(const double x[3])
 {
@@ -48,20 +28,6 @@ finite3(const double x[3])
 }
 
 /* ---- curves: OBJ polylines ---- */
-
-/* The largest extent of the control polygon, in halves so as not to overflow. */
-static double
-curve_size(const struct dm_curve *c)
-{
-	struct dm_extent x = { { 0 }, { 0 }, 0 };
-	double size = 0;
-	int k;
-
-	extent_add(&x, 3, c->P, (size_t)c->n, 4);
-	for (k = 0; k < 3; k++)
-		size = fmax(size, x.hi[k] / 2 - x.lo[k] / 2);
-	return fmin(2 * size, DBL_MAX);
-}
 
 /* What the curve's points go to: a count and a check, or v lines. */
 struct polyline {
@@ -107,10 +73,10 @@ curve_walk(const struct dm_curve *c, const struct meshfile_opts *opt,
 	long i;
 
 	if (opt->tol > 0) {
-		if (opt->tol < 1e-10 * curve_size(c))
+		if (opt->tol < 1e-10 * extent_size(c->P, (size_t)c->n))
 			return dm_errf(e, NULL, 0,
 			    "-e %s is below 1e-10 of the curve's size %s: use a larger tolerance",
-			    num_text(opt->tol).s, num_text(curve_size(c)).s);
+			    num_text(opt->tol).s, num_text(extent_size(c->P, (size_t)c->n)).s);
 		so.per = c->p;
 		sample_walk(&f, &so, poly_cb, pl);
 	} else {
@@ -482,7 +448,7 @@ prepare_surface(const struct dm_surface *s, const struct meshfile_opts *opt,
 				    num_text(FLT_MAX).s);
 	if (mesh_grid(&g, s, opt->nu, opt->nv, opt->tol, e) < 0)
 		return -1;
-	if (!bounded(s->P, n) && !all_finite(&g))
+	if (!extent_bounded(s->P, n) && !all_finite(&g))
 		rc = dm_errc(e, DM_ENUMERIC, NULL, 0, "a point overflows a double (not finite)");
 	m->nvert += g.nvert;
 	m->ntri += g.ntri;
@@ -509,7 +475,7 @@ meshfile_prepare(const struct dm_doc *doc, const struct meshfile_opts *opt,
 				return dm_errf(e, ob->head.file, ob->head.line,
 				    "a curve has no triangles: %s holds surfaces only (use -F obj)",
 				    fmtname[opt->format]);
-			pl.check = !bounded(ob->curve.P, (size_t)ob->curve.n);
+			pl.check = !extent_bounded(ob->curve.P, (size_t)ob->curve.n);
 			rc = curve_walk(&ob->curve, opt, &pl, e);
 		} else
 			rc = prepare_surface(&ob->surface, opt, m, e);
