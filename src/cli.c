@@ -210,3 +210,21 @@ cli_run(const char *in, const char *out, dm_transform *fn, const void *opts,
 	dm_doc_free(&doc);
 	return rc;
 }
+
+int
+cli_epoch(long long *t, struct dm_err *e)
+{
+	const char *s = getenv("SOURCE_DATE_EPOCH");
+	char *end;
+
+	*t = 0;
+	if (s == NULL)
+		return 0;
+	errno = 0;
+	*t = strtoll(s, &end, 10);
+	if (*s < '0' || *s > '9' || *end != '\0' || errno == ERANGE || *t > CLI_MAXEPOCH)
+		return dm_errf(e, NULL, 0,
+		    "SOURCE_DATE_EPOCH %.40s: not a whole number of seconds from 0 to %lld",
+		    s, CLI_MAXEPOCH);
+	return 0;
+}

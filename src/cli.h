@@ -102,4 +102,13 @@ cli_writer cli_write_doc;
 int cli_run(const char *in, const char *out, dm_transform *fn, const void *opts,
     struct dm_err *e);
 
+/*
+ * SOURCE_DATE_EPOCH (reproducible-builds.org), the date a tool writes
+ * into a file: seconds since 1970 UTC into *t; without it 0, so that a
+ * file is the same bytes on every run.  -1 with e filled when it is not
+ * a whole number from 0 to CLI_MAXEPOCH.
+ */
+#define CLI_MAXEPOCH 253402300799LL	/* the last second of the year 9999 */
+int cli_epoch(long long *t, struct dm_err *e);
+
 #endif

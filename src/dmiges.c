@@ -2,7 +2,6 @@
  * dmiges - write curves and surfaces as an IGES 5.3 file: rational
  * B-spline curves (entity 126) and surfaces (128), exactly.
  */
-#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -12,9 +11,6 @@
 #include "iges.h"
 
 static const char usage[] = "dmiges [-U mm|cm|m|in] [-o OUT] [FILE]";
-
-/* The last second of the year 9999: the Global section's dates have four digits. */
-#define MAXEPOCH 253402300799LL
 
 struct opts {
 	struct iges_opts iges;
@@ -33,30 +29,6 @@ parse(int argc, char *argv[], struct opts *op)
 			op->iges.unit = (enum iges_unit)u;
 		}
 	}
-}
-
-/*
- * SOURCE_DATE_EPOCH (reproducible-builds.org): the date of the file,
- * seconds since 1970 UTC; without it 0, so that a file is the same
- * bytes on every run.  -1 with e filled when it is not a whole number
- * from 0 to MAXEPOCH.
- */
-static int
-epoch(long long *t, struct dm_err *e)
-{
-	const char *s = getenv("SOURCE_DATE_EPOCH");
-	char *end;
-
-	*t = 0;
-	if (s == NULL)
-		return 0;
-	errno = 0;
-	*t = strtoll(s, &end, 10);
-	if (*s < '0' || *s > '9' || *end != '\0' || errno == ERANGE || *t > MAXEPOCH)
-		return dm_errf(e, NULL, 0,
-		    "SOURCE_DATE_EPOCH %.40s: not a whole number of seconds from 0 to %lld",
-		    s, MAXEPOCH);
-	return 0;
 }
 
 /* The last part of a path. */
@@ -92,7 +64,7 @@ main(int argc, char *argv[])
 
 	cli_init("dmiges");
 	parse(argc, argv, &op);
-	if (epoch(&op.iges.date, &e) < 0 || dm_read_path(op.io.in, &doc, &e) < 0)
+	if (cli_epoch(&op.iges.date, &e) < 0 || dm_read_path(op.io.in, &doc, &e) < 0)
 		cli_fail(&e);
 	/* the Global section's names: the input's and the output's */
 	op.iges.product = base(doc.file);

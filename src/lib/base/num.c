@@ -655,3 +655,21 @@ num_text(double x)
 	num_format(t.s, x);
 	return t;
 }
+
+int
+num_format_real(char *buf, double x)
+{
+	int n = num_format(buf, x);
+	char *e = strchr(buf, 'e');
+
+	if (strchr(buf, '.') == NULL) {
+		if (e == NULL)
+			e = buf + n;
+		memmove(e + 1, e, (size_t)(buf + n - e) + 1);
+		*e++ = '.';
+		n++;
+	}
+	if (e != NULL && *e == 'e')
+		*e = 'E';
+	return n;
+}

@@ -39,6 +39,14 @@ struct num_buf {
 };
 struct num_buf num_text(double x);
 
+/*
+ * x as num_format writes it (x finite), with a decimal point after the
+ * digits when it has none and 'E' for 'e': the real constants of IGES
+ * and STEP, which need the point ("1.", "0.25", "1.5E-07", "-0.").  buf
+ * has room for NUM_MAXLEN + 2 bytes; returns the length.  O(1).
+ */
+int num_format_real(char *buf, double x);
+
 enum { NUM_OK = 0, NUM_SYNTAX = -1, NUM_RANGE = -2 };
 
 /*

@@ -28,6 +28,7 @@
 #include "iges.h"
 #include "mem.h"
 #include "num.h"
+#include "shape.h"
 
 /* A section being written: 80-column lines, data in the first width. */
 struct sect {
@@ -132,19 +133,9 @@ put_string(struct sect *s, const char *str, int delim)
 static void
 put_num(struct sect *s, double x, int delim)
 {
-	char t[NUM_MAXLEN + 4], *e;
-	int n = num_format(t, x);
+	char t[NUM_MAXLEN + 4];
+	int n = num_format_real(t, x);
 
-	if (strchr(t, '.') == NULL) {
-		e = strchr(t, 'e');
-		if (e == NULL)
-			e = t + n;
-		memmove(e + 1, e, (size_t)(t + n - e) + 1);
-		*e = '.';
-		n++;
-	}
-	if ((e = strchr(t, 'e')) != NULL)
-		*e = 'E';
 	t[n++] = (char)delim;
 	put(s, t, (size_t)n);
 }
@@ -169,25 +160,6 @@ put_nums(struct sect *s, const double *x, size_t n, size_t stride)
 
 /* ---- the PROP flags ---- */
 
-/* The largest extent of n points (4 numbers apart) in any axis. */
-static double
-extent(const double *P, size_t n)
-{
-	double lo, hi, size = 0;
-	size_t i;
-	int k;
-
-	for (k = 0; k < 3; k++) {
-		lo = hi = P[k];
-		for (i = 1; i < n; i++) {
-			lo = fmin(lo, P[4 * i + k]);
-			hi = fmax(hi, P[4 * i + k]);
-		}
-		size = fmax(size, hi - lo);
-	}
-	return size;
-}
-
 static double
 dist(const double *a, const double *b)
 {
@@ -205,7 +177,7 @@ dist(const double *a, const double *b)
 static int
 plane(const double *P, int n, double nrm[3])
 {
-	double u[3], v[3], d, best = 0, eps = 1e-12 * extent(P, (size_t)n), len;
+	double u[3], v[3], d, best = 0, eps = 1e-12 * shape_extent(P, (size_t)n), len;
 	int i, k, far = 0, big;
 
 	for (i = 1; i < n; i++)
@@ -273,63 +245,13 @@ polynomial(const double *P, size_t n)
 	return 1;
 }
 
-/*
- * The point of net column j (nodes P + j sj + i si, i < n, a curve of
- * degree p on knots U) at the domain's start (end 0) or end (end 1), in
- * homogeneous form x w, y w, z w, w.  O(p).
- */
-static void
-column_end(const double *P, int n, size_t si, size_t sj, int j, int p,
-    const double *U, int end, double h[4])
-{
-	double N[DM_MAXDEG + 1], u = end ? U[n] : U[p];
-	int s = find_span(n, p, u, U), i, k;
-	const double *q;
-
-	basis_funs(s, u, p, U, N);
-	memset(h, 0, 4 * sizeof *h);
-	for (i = 0; i <= p; i++) {
-		q = P + (size_t)(s - p + i) * si + (size_t)j * sj;
-		for (k = 0; k < 3; k++)
-			h[k] += N[i] * q[3] * q[k];
-		h[3] += N[i] * q[3];
-	}
-}
-
-/*
- * Whether the surface is closed in the direction of the net's index i (n
- * of them, si apart; m columns sj apart): the boundary curves at its two
- * ends have the same Cartesian control points to eps and proportional
- * weights (to 1e-12), and so are the same curve.  O(m p).
- */
-static int
-closed_dir(const double *P, int n, int m, size_t si, size_t sj, int p,
-    const double *U, double eps)
-{
-	double a[4], b[4], ratio = 0;
-	int j, k;
-
-	for (j = 0; j < m; j++) {
-		column_end(P, n, si, sj, j, p, U, 0, a);
-		column_end(P, n, si, sj, j, p, U, 1, b);
-		for (k = 0; k < 3; k++)
-			if (!(fabs(a[k] / a[3] - b[k] / b[3]) <= eps))
-				return 0;
-		if (j == 0)
-			ratio = a[3] / b[3];
-		else if (!(fabs(a[3] / b[3] - ratio) <= 1e-12 * ratio))
-			return 0;
-	}
-	return 1;
-}
-
 /* The flags of ob's entity (126 or 128), PROP1-PROP5 of its parameters. */
 static void
 set_props(struct ent *t, const struct dm_object *ob)
 {
 	size_t n;
 	const double *P = dm_obj_points(ob, &n);
-	double eps = 1e-12 * extent(P, n), a[3], b[3];
+	double eps = 1e-12 * shape_extent(P, n);
 	const struct dm_curve *c = &ob->curve;
 	const struct dm_surface *s = &ob->surface;
 
@@ -339,13 +261,11 @@ set_props(struct ent *t, const struct dm_object *ob)
 		t->planar = plane(P, c->n, t->normal);
 		if (!t->planar)
 			memset(t->normal, 0, sizeof t->normal);
-		curve_point(c, curve_tmin(c), a);
-		curve_point(c, curve_tmax(c), b);
-		t->closed = dist(a, b) <= eps;
+		t->closed = shape_curve_closed(c, eps);
 	} else {
 		t->type = 128;
-		t->uclosed = closed_dir(P, s->nu, s->nv, 4 * (size_t)s->nv, 4, s->p, s->U, eps);
-		t->vclosed = closed_dir(P, s->nv, s->nu, 4, 4 * (size_t)s->nv, s->q, s->V, eps);
+		t->uclosed = shape_surface_closed(s, 0, eps);
+		t->vclosed = shape_surface_closed(s, 1, eps);
 	}
 }
 
