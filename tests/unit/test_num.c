@@ -35,11 +35,13 @@
 #define num_format num_format_portable
 #define num_parse num_parse_portable
 #define num_text num_text_portable
+#define num_format_real num_format_real_portable
 #define NUM_PORTABLE 1
 #include "num.c"
 #undef num_format
 #undef num_parse
 #undef num_text
+#undef num_format_real
 
 /* splitmix64: raw 64-bit patterns, the same on every machine. */
 static uint64_t t_state = 0x243f6a8885a308d3ULL;
@@ -703,12 +705,39 @@ layout(void)
 	    "infinities and nan, outside the format, are written inf, -inf, nan");
 }
 
+/* IGES's and STEP's reals: the point always, after the digits; 'E'. */
+static void
+real_layout(void)
+{
+	static const struct {
+		double x;
+		const char *s;
+	} cases[] = {
+		{ 1.0, "1." }, { 0.25, "0.25" }, { 1.5e-07, "1.5E-07" }, { -0.0, "-0." },
+		{ 1e17, "1.E+17" }, { 12345678901234568.0, "12345678901234568." },
+		{ 5e-324, "5.E-324" }, { -DBL_MAX, "-1.7976931348623157E+308" }, { 0.0, "0." },
+	};
+	char buf[NUM_MAXLEN + 2];
+	size_t i;
+	int all = 1, n;
+
+	for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		n = num_format_real(buf, cases[i].x);
+		if (strcmp(buf, cases[i].s) != 0 || n != (int)strlen(cases[i].s)) {
+			all = 0;
+			diag("%a: \"%s\", want \"%s\"", cases[i].x, buf, cases[i].s);
+		}
+	}
+	ok(all, "%zu reals with their point", sizeof cases / sizeof cases[0]);
+}
+
 int
 main(void)
 {
 	long N = tap_full() ? 10000000L : 200000L;
 
 	layout();
+	real_layout();
 	syntax();
 	hard_cases();
 	long_tokens();

@@ -36,7 +36,7 @@
 
 /* ---- the writer ---- */
 
-#define WIDTH	80	/* the longest line written, unless a token is longer */
+#define WIDTH	80	/* the longest line written, its ";" included, unless a token is longer */
 
 struct wr {
 	struct dm_out *o;
@@ -65,7 +65,7 @@ step_unit_parse(const char *s)
 static void
 tok(struct wr *w, const char *t, size_t n)
 {
-	if (w->col > 0 && w->col + (int)n > WIDTH) {
+	if (w->col > 0 && w->col + (int)n >= WIDTH) {
 		out_str(w->o, "\n  ");
 		w->col = 2;
 	}
@@ -585,7 +585,7 @@ struct inst {
 
 enum {
 	I_COMPLEX = 1, I_POINT = 2, I_REFD = 4, I_REACHED = 8, I_ACTIVE = 16,
-	I_READ = 32, I_FLAT = 64
+	I_READ = 32, I_FLAT = 64, I_BOUND = 128
 };
 
 struct pt {
@@ -594,7 +594,7 @@ struct pt {
 };
 
 /* What the reader knows of a keyword. */
-enum { KF_KEEP = 1, KF_SILENT = 2, KF_ROOT = 4 };
+enum { KF_KEEP = 1, KF_SILENT = 2, KF_ROOT = 4, KF_BOUND = 8 };
 
 enum {
 	K_POINT, K_BSC, K_BSCWK, K_RBSC, K_BSS, K_BSSWK, K_RBSS, K_RITEM, K_NKNOWN_ = 64
@@ -634,6 +634,13 @@ static const struct {
 	{ "CURVE", 0, KF_SILENT },
 	{ "SURFACE", 0, KF_SILENT },
 	{ "GEOMETRIC_REPRESENTATION_ITEM", 0, KF_SILENT },
+	/* what a face's edges are made of: the curves they refer to are theirs */
+	{ "EDGE_CURVE", 0, KF_BOUND },
+	{ "SURFACE_CURVE", 0, KF_BOUND },
+	{ "SEAM_CURVE", 0, KF_BOUND },
+	{ "INTERSECTION_CURVE", 0, KF_BOUND },
+	{ "PCURVE", 0, KF_BOUND },
+	{ "DEFINITIONAL_REPRESENTATION", 0, KF_BOUND },
 };
 
 struct reader {
@@ -665,6 +672,8 @@ struct reader {
 	size_t *hash, hcap;
 	size_t *order, norder, ordcap;
 	size_t cur;		/* the instance being read */
+	int bound;		/* its type (partial) is of a face's edges */
+	int last;		/* the last character read */
 	struct pt *pts;
 	size_t npts, ptcap;
 	struct val *v;
@@ -699,6 +708,7 @@ rd_getc(struct reader *r)
 	c = (unsigned char)r->buf[r->pos++];
 	if (c == '\n')
 		r->line++;
+	r->last = c;
 	return c;
 }
 
@@ -710,10 +720,12 @@ rd_peek(struct reader *r)
 	return (unsigned char)r->buf[r->pos];
 }
 
+/* The end of the file, at its last line. */
 static int
 ends_early(struct reader *r)
 {
-	return dm_errf(r->e, r->name, r->line, "the file ends before END-ISO-10303-21;");
+	return dm_errf(r->e, r->name, r->line - (r->last == '\n'),
+	    "the file ends before END-ISO-10303-21;");
 }
 
 /* Space and comments up to the next token's first character (not read). */
@@ -1046,7 +1058,7 @@ note_ref(struct reader *r)
 		return dm_errf(r->e, r->name, r->tline, "instance id #%lld is too large", r->id);
 	if ((i = lookup(r, r->id, 1)) == NOVAL)
 		return -1;
-	r->in[i].flags |= I_REFD;
+	r->in[i].flags |= I_REFD | (r->bound ? I_BOUND : 0);
 	return 0;
 }
 
@@ -1247,6 +1259,7 @@ instance(struct reader *r)
 			return -1;
 		r->in[i].kw = kw;
 		at = r->nv;
+		r->bound = (r->kwflags[kw] & KF_BOUND) != 0;
 		if (params(r, (r->kwflags[kw] & KF_KEEP) || kw == K_POINT) < 0)
 			return -1;
 		if (kw == K_POINT && point(r, i, at) < 0)
@@ -1267,8 +1280,10 @@ instance(struct reader *r)
 			if (r->t != T_KW)
 				return r->t == T_EOF ? ends_early(r) : dm_errf(r->e, r->name, r->tline,
 				    "%s where a complex instance wants a partial type", tkname(r->t));
-			if ((kw = intern(r, r->kw)) < 0 || (part = push(r, V_PART)) == NOVAL ||
-			    expect(r, T_LP, "a partial type") < 0 ||
+			if ((kw = intern(r, r->kw)) < 0 || (part = push(r, V_PART)) == NOVAL)
+				return -1;
+			r->bound = (r->kwflags[kw] & KF_BOUND) != 0;
+			if (expect(r, T_LP, "a partial type") < 0 ||
 			    params(r, r->kwflags[kw] & KF_KEEP) < 0)
 				return -1;
 			if (first)
@@ -1283,6 +1298,7 @@ instance(struct reader *r)
 	} else
 		return r->t == T_EOF ? ends_early(r) : dm_errf(r->e, r->name, r->tline,
 		    "%s where an instance wants its type", tkname(r->t));
+	r->bound = 0;
 	return expect(r, T_SEMI, "an instance");
 }
 
@@ -1855,7 +1871,8 @@ finish(struct reader *r, step_warn_fn *warn, void *ctx)
 	}
 	for (k = 0; k < r->norder; k++) {
 		i = r->order[k];
-		if (!(r->in[i].flags & I_REACHED) && (r->in[i].flags & I_REFD))
+		/* a B-spline a face's edge is made of is the face's */
+		if (!(r->in[i].flags & I_REACHED) && (r->in[i].flags & I_BOUND))
 			continue;
 		if (bspline(r, i) && convert(r, i, &flat) < 0)
 			return -1;
@@ -1867,7 +1884,8 @@ finish(struct reader *r, step_warn_fn *warn, void *ctx)
 	for (k = 0; k < r->norder && warn != NULL; k++) {
 		i = r->order[k];
 		if ((r->in[i].flags & (I_READ | I_REFD | I_REACHED)) == I_REFD ||
-		    (r->in[i].flags & I_READ) || silent(r, i))
+		    (r->in[i].flags & I_READ) || silent(r, i) ||
+		    (bspline(r, i) && !(r->in[i].flags & (I_READ | I_FLAT))))
 			continue;
 		type_text(r, i, t, sizeof t);
 		snprintf(msg, sizeof msg, "%s #%lld skipped%s", t, r->in[i].id,
