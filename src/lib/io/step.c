@@ -563,7 +563,6 @@ enum vk { V_NUM, V_REF, V_STR, V_OTHER, V_LIST, V_TYPED, V_PART };
 
 struct val {
 	unsigned char kind;
-	unsigned char integer;	/* V_NUM: written without a point */
 	int kw;			/* V_TYPED, V_PART: the keyword */
 	size_t n;		/* V_LIST, V_TYPED: elements; V_PART: 1; V_STR: length */
 	union {
@@ -656,7 +655,6 @@ struct reader {
 	long tline;
 	double x;
 	long long id;
-	int integer;
 	char kw[MAXKW + 1];
 	char str[MAXSTR + 1];
 	size_t slen;
@@ -813,10 +811,9 @@ number_tok(struct reader *r)
 
 	if (n < 0)
 		return -1;
-	r->integer = strpbrk(t, ".Ee") == NULL;
 	if (num_parse(t, (size_t)n, &r->x) != NUM_OK)
 		return dm_errf(r->e, r->name, r->tline, "'%s' is not a number", t);
-	r->t = r->integer ? T_INT : T_REAL;
+	r->t = strpbrk(t, ".Ee") == NULL ? T_INT : T_REAL;
 	return 0;
 }
 
@@ -1159,7 +1156,6 @@ params(struct reader *r, int keep)
 				if ((i = push(r, V_NUM)) == NOVAL)
 					return -1;
 				r->v[i].u.x = r->x;
-				r->v[i].integer = (unsigned char)r->integer;
 			}
 			break;
 		case T_STR:
