@@ -1,7 +1,8 @@
 /*
  * igestodm - the curves and surfaces of an IGES file as dm(5) curves and
  * surfaces: rational B-splines (126, 128) exactly, lines (110) and
- * circular arcs (100) as the NURBS that are they.
+ * circular arcs (100) as the NURBS that are they, composite curves (102)
+ * as their curves joined into one.
  */
 #include <errno.h>
 #include <stdio.h>

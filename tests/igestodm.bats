@@ -93,7 +93,7 @@ random() {
 # "TYPE FORM STATUS TRANSFORM LABEL PARAMETERS", laid out as IGES 5.3
 # says, here and not by dmiges
 igesfile() {
-	awk 'BEGIN { printf "%-72sS%7d\n", "by hand", 1; printf "%-72sG%7d\n", "1H,,1H;;", 1 }
+	awk -v g="${G:-1H,,1H;;}" 'BEGIN { printf "%-72sS%7d\n", "by hand", 1; printf "%-72sG%7d\n", g, 1 }
 	{ ty[NR] = $1; fo[NR] = $2; st[NR] = $3; tr[NR] = $4; la[NR] = ($5 == "-" ? "" : $5); pa[NR] = $6 }
 	END { p = 1
 		for (i = 1; i <= NR; i++) {
@@ -153,6 +153,70 @@ igesfile() {
 	[ "$stderr" = "igestodm: $T/p.igs:3: entity 126 at D1 skipped: a curve in a surface's parameter space" ]
 	[ "$(echo "$output" | grep -c '^curve')" -eq 1 ]
 	echo "$output" | grep -qx 'curve my_name'
+}
+
+@test "102: the curves joined, degrees raised, ranges end to end, the joints C0; the dependent ones its parts only" {
+	igesfile > "$T/c.igs" <<-'EOF'
+	102 0 00000000 0 comp 102,3,3,5,7;
+	110 0 00010000 0 - 110,0.,0.,0.,1.,0.,0.;
+	100 0 00010000 0 - 100,0.,1.,1.,1.,0.,2.,1.;
+	126 0 00010000 0 - 126,2,2,0,0,0,0,0.,0.,0.,1.,1.,1.,2.,2.,4.,2.,1.,0.,3.,2.,0.,3.,3.,0.,0.,1.;
+	EOF
+	run --separate-stderr "$BIN/igestodm" "$T/c.igs"
+	[ "$status" -eq 0 ]
+	[ -z "$stderr" ]
+	# the segment raised to degree 2, the quarter arc about (1, 1) from (1, 0)
+	# to (2, 1), the rational quadratic from (2, 1): knots 0 1 2 3, each
+	# joint twice; the last curve's weights scaled to meet the arc's end weight 1
+	[ "$output" = "$(printf 'dm 1\ncurve comp\ndegree 2\nknots 0 0 0 1 1 2 2 3 3 3\ncp 0 0 0 1\ncp 0.5 0 0 1\ncp 1 0 0 1\ncp 2 2.220446049250313e-16 0 0.7071067811865476\ncp 2 1 0 1\ncp 3 2 0 1\ncp 3 3 0 2\nend')" ]
+	# the same points as the curves on their own, at the shifted parameters
+	echo "$output" > "$T/c.dm"
+	"$BIN/dmeval" -t 0.25 -t 1.5 -t 2.75 "$T/c.dm" | awk NF > "$T/got"
+	igesfile > "$T/m.igs" <<-'EOF'
+	110 0 00000000 0 - 110,0.,0.,0.,1.,0.,0.;
+	100 0 00000000 0 - 100,0.,1.,1.,1.,0.,2.,1.;
+	126 0 00000000 0 - 126,2,2,0,0,0,0,0.,0.,0.,1.,1.,1.,2.,2.,4.,2.,1.,0.,3.,2.,0.,3.,3.,0.,0.,1.;
+	EOF
+	"$BIN/igestodm" "$T/m.igs" > "$T/m.dm"
+	"$BIN/dmeval" -t 0.25 -t 0.5 -t 0.75 "$T/m.dm" | awk NF | awk 'NR == 1 || NR == 5 || NR == 9' > "$T/want"
+	paste "$T/want" "$T/got" | max_within '($1 - $4)^2 + ($2 - $5)^2 + ($3 - $6)^2' 1e-30
+	# curves independent of it (subordinate switch 0) are also curves of their own
+	sed '5s/00010000/00000000/' "$T/c.igs" | "$BIN/igestodm" | grep -c '^curve' | grep -qx 2
+}
+
+@test "102: curves that do not meet within the resolution, a curve not read, a parameter-space composite" {
+	# 1e-10 apart: within 1e-9 of the largest coordinate (no resolution in the Global section)
+	igesfile > "$T/near.igs" <<-'EOF'
+	102 0 00000000 0 - 102,2,3,5;
+	110 0 00010000 0 - 110,0.,0.,0.,1.,0.,0.;
+	110 0 00010000 0 - 110,1.0000000001,0.,0.,2.,0.,0.;
+	EOF
+	"$BIN/igestodm" "$T/near.igs" | grep -qx 'cp 1 0 0'
+	sed 's/1\.0000000001/1.0000100000/' "$T/near.igs" > "$T/gap.igs"
+	expect_bad_input "igestodm: $T/gap.igs:3: " "entity 102 at D1: its curve 2 (D5) begins 0.000010000000000065512 from where curve 1 ends, more than 2e-09" "$BIN/igestodm" "$T/gap.igs"
+	# the Global section's resolution (parameter 19) is the tolerance when it is given
+	G='1H,,1H;,,,,,32,38,6,308,15,,1.,2,2HMM,1,0.01,,1.E-4;' igesfile > "$T/res.igs" <<-'EOF'
+	102 0 00000000 0 - 102,2,3,5;
+	110 0 00010000 0 - 110,0.,0.,0.,1.,0.,0.;
+	110 0 00010000 0 - 110,1.00001,0.,0.,2.,0.,0.;
+	EOF
+	"$BIN/igestodm" "$T/res.igs" | grep -qx 'knots 0 0 1 2 2'
+	igesfile > "$T/conic.igs" <<-'EOF'
+	102 0 00000000 0 - 102,2,3,5;
+	110 0 00010000 0 - 110,0.,0.,0.,1.,0.,0.;
+	104 0 00010000 0 - 104,1.,0.,1.,0.,0.,-1.,0.,1.,0.,1.,0.;
+	EOF
+	run --separate-stderr "$BIN/igestodm" "$T/conic.igs"
+	[ "$status" -eq 0 ]
+	[ "${stderr_lines[0]}" = "igestodm: $T/conic.igs:3: entity 102 at D1 skipped: its curve at D5 is not one read (126, 110, 100)" ]
+	[ "${stderr_lines[1]}" = "igestodm: $T/conic.igs:7: entity 104 (form 0) at D5 skipped" ]
+	[ "$(echo "$output" | grep -c '^curve')" -eq 1 ]
+	sed '3s/00000000D/00000500D/' "$T/near.igs" | "$BIN/igestodm" 2>&1 >/dev/null |
+	    grep -qx "igestodm: <stdin>:3: entity 102 at D1 skipped: a curve in a surface's parameter space"
+	printf '102 0 00000000 0 - 102,1,2;\n110 0 00010000 0 - 110,0.,0.,0.,1.,0.,0.;\n' | igesfile |
+	    bad even 7 "entity 102 at D1: pointer 2 names no directory entry"
+	echo '102 0 00000000 0 - 102,1,9;' | igesfile | bad past 5 "a curve's pointer 9, not a whole number from 1 to 1"
+	echo '102 0 00000000 0 - 102,0;' | igesfile | bad n0 5 "N (the number of curves) 0"
 }
 
 # bad NAME LINE WORD < file: igestodm fails at LINE, the message has WORD

@@ -26,6 +26,7 @@
 #include "basis.h"
 #include "dmlimits.h"
 #include "iges.h"
+#include "knot.h"
 #include "mem.h"
 #include "num.h"
 #include "shape.h"
@@ -625,6 +626,7 @@ iges_write(struct dm_out *o, const struct dm_doc *doc, const struct iges_opts *o
 #define MAXCHAIN	64	/* transformation matrices applied in a chain */
 #define BACKPTRS	10000	/* associativity and property pointers after the data */
 #define PI		3.14159265358979323846
+#define MAXMEMBERS	1000000	/* curves of a composite curve (102) */
 
 /* A directory entry, what the reader needs of its 20 fields. */
 struct de {
@@ -640,6 +642,10 @@ struct de {
 	char *name;		/* a 406 form 15's name */
 	long namede;		/* directory line of its name property, or 0 */
 	int obj;		/* index + 1 of the object made from it, or 0 */
+	long *members;		/* a 102's curves: their directory lines */
+	long nmembers;
+	long badmember;		/* a 102 skipped: the member not read */
+	int consumed;		/* a curve joined into its 102, dependent on it */
 };
 
 /* An entity's parameters as they stream: numbers, NaN for a string. */
@@ -666,6 +672,7 @@ struct reader {
 	int sect;		/* index in "SGDPT" of the section being read */
 	long nsect[5];		/* lines of each section so far */
 	char pdelim, rdelim;
+	double resolution;	/* Global 19, the model's, or 0 */
 	char *global;		/* the Global section's columns 1-72 */
 	long gline;		/* the file's line of its first line */
 	struct de *de;
@@ -768,6 +775,25 @@ line_kind(struct reader *r)
 	return k;
 }
 
+/* Global 19, the minimum resolution, from its text (t, n): 0 if none. */
+static void
+resolution(struct reader *r, const char *t, size_t n)
+{
+	char s[MAXTOK + 1];
+	size_t k;
+
+	while (n > 0 && t[n - 1] == ' ')
+		n--;
+	while (n > 0 && *t == ' ')
+		t++, n--;
+	if (n == 0 || n > MAXTOK)
+		return;
+	for (k = 0; k < n; k++)
+		s[k] = t[k] == 'D' || t[k] == 'd' ? 'E' : t[k];
+	if (num_parse(s, n, &r->resolution) != NUM_OK || !(r->resolution > 0))
+		r->resolution = 0;
+}
+
 /*
  * The Global section: its delimiters (parameters 1 and 2, each "1Hc" or
  * empty for ',' and ';') and every parameter's form, so that a
@@ -805,8 +831,10 @@ global(struct reader *r)
 					    field, cnt, g[i]);
 			}
 		}
-		while (i < n && g[i] != r->pdelim && g[i] != r->rdelim)
-			i++;
+		for (k = i; i < n && g[i] != r->pdelim && g[i] != r->rdelim; i++)
+			;
+		if (field == 19)
+			resolution(r, g + k, i - k);
 		if (i < n && g[i] == r->rdelim)
 			return 0;
 		i++;
@@ -900,7 +928,7 @@ static int
 wanted(const struct de *d)
 {
 	return d->type == 126 || d->type == 128 || d->type == 110 || d->type == 100 ||
-	    d->type == 124 || (d->type == 406 && d->form == 15);
+	    d->type == 102 || d->type == 124 || (d->type == 406 && d->form == 15);
 }
 
 static int
@@ -1075,6 +1103,11 @@ header_done(struct reader *r)
 			    "entity 128 at D%ld: a net of %ld x %ld control points, more than %ld",
 			    2 * r->cur + 1, K + 1, K2 + 1, (long)DM_MAXCP);
 		pa->limit = (size_t)(4 * (K + 1) * (K2 + 1) + K + M + K2 + M2 + 18 + BACKPTRS);
+	} else if (type == 102 && pa->n >= 2) {
+		pa->header = 1;
+		if (int_value(r, 1, 1, MAXMEMBERS, "N (the number of curves)", &K) < 0)
+			return -1;
+		pa->limit = (size_t)(K + 4 + BACKPTRS);
 	}
 	return 0;
 }
@@ -1448,6 +1481,36 @@ read_100(struct reader *r)
 	return 0;
 }
 
+/*
+ * Entity 102: N, the directory lines of its N curves in order, kept:
+ * they are joined once every entity is read (a curve may come after).
+ */
+static int
+read_102(struct reader *r)
+{
+	struct de *d = &r->de[r->cur];
+	long N = (long)r->pa.v[1], k, p;
+	size_t props;
+	long np;
+
+	if (tail(r, (size_t)N + 2, 0, &props, &np) < 0)
+		return -1;
+	if ((d->members = malloc((size_t)N * sizeof *d->members)) == NULL)
+		return nomem(r);
+	d->nmembers = N;
+	for (k = 0; k < N; k++) {
+		if (int_value(r, (size_t)k + 2, 1, 2 * (long)r->nde - 1, "a curve's pointer", &p) < 0)
+			return -1;
+		if (p % 2 == 0)
+			return dm_errf(r->e, r->name, value_line(r, (size_t)k + 2),
+			    "entity 102 at D%ld: pointer %ld names no directory entry",
+			    2 * r->cur + 1, p);
+		d->members[k] = p;
+	}
+	name_pointer(r, props, np, &d->namede);
+	return 0;
+}
+
 /* Entity 124: R11 R12 R13 T1 R21 ... T3, kept for the entities it moves. */
 static int
 read_124(struct reader *r)
@@ -1494,7 +1557,8 @@ entity_end(struct reader *r, long last)
 		return dm_errf(r->e, r->name, pa->first,
 		    "entity at D%ld has %ld parameter lines, its directory entry says %ld",
 		    de, last - r->curfirst + 1, d->count);
-	if (!wanted(d) || (d->type == 126 && d->use == 5) || (d->type == 110 && d->form != 0)) {
+	if (!wanted(d) || ((d->type == 126 || d->type == 102) && d->use == 5) ||
+	    (d->type == 110 && d->form != 0)) {
 		d->skipped = 1;
 		return 0;
 	}
@@ -1511,7 +1575,7 @@ entity_end(struct reader *r, long last)
 		    pa->n == 0 || isnan(pa->v[0]) ? "nothing" : num_text(pa->v[0]).s);
 	if (header_done(r) < 0)
 		return -1;
-	if ((d->type == 126 || d->type == 128) && !pa->header)
+	if ((d->type == 126 || d->type == 128 || d->type == 102) && !pa->header)
 		return dm_errf(r->e, r->name, pa->first,
 		    "entity %d at D%ld: %zu parameters, too few to hold its counts", d->type,
 		    de, pa->n);
@@ -1526,6 +1590,8 @@ entity_end(struct reader *r, long last)
 		return read_100(r);
 	case 124:
 		return read_124(r);
+	case 102:
+		return read_102(r);
 	default:
 		return read_406(r);
 	}
@@ -1603,10 +1669,14 @@ warnings(struct reader *r, iges_warn_fn *warn, void *ctx)
 			snprintf(msg, sizeof msg,
 			    "entity %d at D%zu: its parameter range is inside its knots' domain: read whole",
 			    d->type, 2 * i + 1);
-		else if (d->type == 126)
+		else if (d->skipped == 3)
 			snprintf(msg, sizeof msg,
-			    "entity 126 at D%zu skipped: a curve in a surface's parameter space",
-			    2 * i + 1);
+			    "entity 102 at D%zu skipped: its curve at D%ld is not one read (126, 110, 100)",
+			    2 * i + 1, d->badmember);
+		else if (d->type == 126 || d->type == 102)
+			snprintf(msg, sizeof msg,
+			    "entity %d at D%zu skipped: a curve in a surface's parameter space",
+			    d->type, 2 * i + 1);
 		else
 			snprintf(msg, sizeof msg, "entity %d (form %d) at D%zu skipped", d->type,
 			    d->form, 2 * i + 1);
@@ -1615,8 +1685,151 @@ warnings(struct reader *r, iges_warn_fn *warn, void *ctx)
 }
 
 /*
+ * The curves tmp[0..n) (clamped, degree p) joined end to start into c:
+ * the first one's knots, then each next one's shifted to begin where the
+ * last ended, the joint's knot p times (C0); its first control point
+ * dropped for the last one's end, its weights scaled to agree there (the
+ * same curve: a rational curve is its weights' ratios).  O(their size).
+ */
+static int
+join(const struct dm_curve *tmp, long n, int p, struct dm_curve *c)
+{
+	long k, j, np = 0, nu = 0, total = 1;
+	double shift = 0, f = 1, end = 0;
+
+	for (k = 0; k < n; k++)
+		total += tmp[k].n - 1;
+	if (total > DM_MAXCP || curve_alloc(c, (int)total, p, NULL) < 0)
+		return -1;
+	for (k = 0; k < n; k++) {
+		const struct dm_curve *m = &tmp[k];
+
+		if (k > 0) {
+			shift = end - m->U[p];
+			f = c->P[4 * (np - 1) + 3] / m->P[3];
+		}
+		for (j = k == 0 ? 0 : p + 1; j < m->n + p + (k == n - 1); j++)
+			c->U[nu++] = m->U[j] + shift;
+		end = m->U[m->n] + shift;
+		for (j = k == 0 ? 0 : 1; j < m->n; j++, np++) {
+			memcpy(c->P + 4 * np, m->P + 4 * j, 3 * sizeof *c->P);
+			c->P[4 * np + 3] = m->P[4 * j + 3] * f;
+		}
+		c->rational |= m->rational;
+	}
+	return 0;
+}
+
+/*
+ * Entity 102: its curves (read as 126, 110, 100, their own matrices
+ * applied), each raised to the highest degree among them (A5.9, exact)
+ * and joined at the ends where each meets the next within tol, as one
+ * curve on their parameter ranges put end to end; the curves dependent
+ * on it (subordinate switch 1) are then its parts only.  A curve not read
+ * skips the entity, with a warning.  Errors: curves that do not meet.
+ */
+static int
+composite(struct reader *r, struct de *d, double tol)
+{
+	struct dm_curve *tmp;
+	struct dm_object *ob;
+	const struct dm_curve *a, *b;
+	long k, de = (long)(d - r->de) * 2 + 1;
+	int p = 1, rc = -1;
+	double gap;
+
+	if (d->nmembers < 1 || d->nmembers > MAXMEMBERS)
+		return 0;
+	for (k = 0; k < d->nmembers; k++) {
+		const struct de *m = &r->de[(d->members[k] - 1) / 2];
+
+		if (m->obj == 0 || (m->type != 126 && m->type != 110 && m->type != 100)) {
+			d->skipped = 3;
+			d->badmember = d->members[k];
+			return 0;
+		}
+		p = r->doc->obj[m->obj - 1].curve.p > p ? r->doc->obj[m->obj - 1].curve.p : p;
+	}
+	if ((tmp = calloc((size_t)d->nmembers, sizeof *tmp)) == NULL)
+		return dm_errc(r->e, DM_ENOMEM, r->name, d->line, "out of memory");
+	for (k = 0; k < d->nmembers; k++) {
+		a = &r->doc->obj[r->de[(d->members[k] - 1) / 2].obj - 1].curve;
+		if (knot_elevate(a, p - a->p, &tmp[k], r->e) < 0) {
+			r->e->file = r->name;
+			r->e->line = d->line;
+			goto done;
+		}
+		if (k == 0)
+			continue;
+		a = &tmp[k - 1];
+		b = &tmp[k];
+		gap = hypot(hypot(a->P[4 * (a->n - 1)] - b->P[0], a->P[4 * (a->n - 1) + 1] - b->P[1]),
+		    a->P[4 * (a->n - 1) + 2] - b->P[2]);
+		if (!(gap <= tol)) {
+			dm_errf(r->e, r->name, d->line,
+			    "entity 102 at D%ld: its curve %ld (D%ld) begins %s from where curve %ld ends, more than %s",
+			    de, k + 1, d->members[k], num_text(gap).s, k, num_text(tol).s);
+			goto done;
+		}
+	}
+	if (mem_reserve((void **)&r->doc->obj, &r->objcap, (size_t)r->doc->nobj,
+	    sizeof *r->doc->obj) < 0) {
+		dm_errc(r->e, DM_ENOMEM, r->name, d->line, "out of memory");
+		goto done;
+	}
+	ob = &r->doc->obj[r->doc->nobj];
+	memset(ob, 0, sizeof *ob);
+	ob->kind = DM_OBJ_CURVE;
+	if (join(tmp, d->nmembers, p, &ob->curve) < 0) {
+		dm_errc(r->e, DM_ENOMEM, r->name, d->line, "out of memory");
+		goto done;
+	}
+	r->doc->nobj++;
+	d->obj = r->doc->nobj;
+	ob->head.file = r->name;
+	ob->head.line = d->line;
+	if (knots_check(ob->curve.n, ob->curve.p, ob->curve.U, r->e, r->name, d->line) < 0 ||
+	    transform(r, d, ob) < 0 || set_name(r, d, ob) < 0)
+		goto done;
+	for (k = 0; k < d->nmembers; k++)
+		if (r->de[(d->members[k] - 1) / 2].subord == 1)
+			r->de[(d->members[k] - 1) / 2].consumed = 1;
+	rc = 0;
+done:
+	for (k = 0; k < d->nmembers; k++)
+		curve_free(&tmp[k]);
+	free(tmp);
+	return rc;
+}
+
+/*
+ * The tolerance of a composite curve's joints: the file's resolution, or
+ * without one 1e-9 of the largest coordinate of the curves read.
+ */
+static double
+joint_tol(const struct reader *r)
+{
+	double big = 0;
+	const double *P;
+	size_t i, n;
+	int j, k;
+
+	if (r->resolution > 0)
+		return r->resolution;
+	for (j = 0; j < r->doc->nobj; j++) {
+		P = dm_obj_points(&r->doc->obj[j], &n);
+		for (i = 0; i < n; i++)
+			for (k = 0; k < 3; k++)
+				big = fmax(big, fabs(P[4 * i + (size_t)k]));
+	}
+	return 1e-9 * big;
+}
+
+/*
  * After the Terminate line: every entry's parameter data was there; the
- * matrices and names applied; the objects put in the directory's order.
+ * matrices and names applied, the composite curves joined; the objects
+ * put in the directory's order, without the curves that are parts of a
+ * composite only.
  */
 static int
 finish(struct reader *r)
@@ -1643,15 +1856,25 @@ finish(struct reader *r)
 		    set_name(r, d, &r->doc->obj[d->obj - 1]) < 0))
 			return -1;
 	}
+	for (i = 0; i < r->nde; i++)
+		if (r->de[i].type == 102 && r->de[i].members != NULL &&
+		    composite(r, &r->de[i], joint_tol(r)) < 0)
+			return -1;
 	if (r->doc->nobj == 0)
 		return 0;
 	if ((obj = malloc((size_t)r->doc->nobj * sizeof *obj)) == NULL)
 		return dm_errc(r->e, DM_ENOMEM, r->name, r->lineno, "out of memory");
-	for (i = 0; i < r->nde; i++)
-		if (r->de[i].obj != 0)
+	for (i = 0; i < r->nde; i++) {
+		if (r->de[i].obj == 0)
+			continue;
+		if (r->de[i].consumed)
+			curve_free(&r->doc->obj[r->de[i].obj - 1].curve);
+		else
 			obj[n++] = r->doc->obj[r->de[i].obj - 1];
+	}
 	free(r->doc->obj);
 	r->doc->obj = obj;
+	r->doc->nobj = n;
 	return 0;
 }
 
@@ -1721,6 +1944,7 @@ reader_free(struct reader *r)
 	for (i = 0; i < r->nde; i++) {
 		free(r->de[i].matrix);
 		free(r->de[i].name);
+		free(r->de[i].members);
 	}
 	free(r->de);
 	free(r->global);

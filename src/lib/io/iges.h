@@ -60,8 +60,11 @@ typedef void iges_warn_fn(void *ctx, const char *file, long line, const char *ms
  * 126 and 128, whatever their subordinate status, as curves and surfaces
  * in the order of the directory, named from their name property (406,
  * form 15) or else their label; 110 (line segment) and 100 (circular
- * arc) as exact NURBS curves; the transformation matrix (124) an entity
- * names applied to its control points.  Every other entity is skipped
+ * arc) as exact NURBS curves, 102 (composite curve) as its curves of
+ * those types joined into one, exactly (degrees raised, C0 at the
+ * joints, each curve meeting the next within the file's resolution, else
+ * an error); the transformation matrix (124) an entity names applied to
+ * its control points.  Every other entity is skipped
  * with one call of warn naming its type and directory line.  The file is
  * checked as it streams: 80 columns, the sections in order with their
  * sequence numbers, each directory entry's parameter lines where it says
