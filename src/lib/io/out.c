@@ -1,3 +1,8 @@
+/*
+ * out.c - buffered output to standard output or to -o FILE: a regular
+ * file replaced by rename once the run has succeeded, a FIFO or a device
+ * written in place from a spooled copy then.
+ */
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -44,9 +49,103 @@ out_flush(struct dm_out *o)
 	o->len = 0;
 }
 
+/*
+ * The file that writing to path writes: path with the symbolic links of
+ * its last component followed, as open(2) would, but also through a
+ * dangling link (the file it names is made).  0 with *dest allocated, or
+ * -1 with errno set (ENOMEM, ELOOP).
+ */
+static int
+follow(const char *path, char **dest)
+{
+	char link[4096], *p, *q;
+	const char *slash;
+	struct stat st;
+	ssize_t n;
+	int hops;
+
+	if ((p = strdup(path)) == NULL)
+		return -1;
+	for (hops = 0; hops <= 40; hops++) {
+		if (lstat(p, &st) < 0 || !S_ISLNK(st.st_mode) ||
+		    (n = readlink(p, link, sizeof link - 1)) < 0) {
+			*dest = p;	/* what is not a link is for open and rename to judge */
+			return 0;
+		}
+		link[n] = '\0';
+		/* a relative link is relative to the directory holding it */
+		slash = strrchr(p, '/');
+		if (link[0] == '/' || slash == NULL)
+			q = strdup(link);
+		else if ((q = malloc((size_t)(slash - p) + (size_t)n + 2)) != NULL)
+			sprintf(q, "%.*s/%s", (int)(slash - p), p, link);
+		free(p);
+		if ((p = q) == NULL)
+			return -1;
+	}
+	free(p);
+	errno = ELOOP;
+	return -1;
+}
+
+/*
+ * Where a FIFO's or a device's output waits for the end of the run: a
+ * file in $TMPDIR (or /tmp), unlinked at once, so that nothing is left
+ * whatever ends the run.  The descriptor, or -1 with errno set.
+ */
+static int
+spool_open(void)
+{
+	const char *dir = getenv("TMPDIR");
+	char name[4096];
+	int fd;
+
+	if (dir == NULL || *dir == '\0')
+		dir = "/tmp";
+	if (snprintf(name, sizeof name, "%s/dm.XXXXXX", dir) >= (int)sizeof name) {
+		errno = ENAMETOOLONG;
+		return -1;
+	}
+	if ((fd = mkstemp(name)) >= 0)
+		unlink(name);
+	return fd;
+}
+
+/* Copy the finished spool into o->dest, written in place; the first failure sticks. */
+static void
+spool_copy(struct dm_out *o)
+{
+	int spool = o->fd;
+	ssize_t n;
+
+	if (lseek(spool, 0, SEEK_SET) < 0 || (o->fd = open(o->dest, O_WRONLY)) < 0) {
+		o->failed = 1;
+		o->err_no = errno;
+		o->fd = spool;
+		return;
+	}
+	while (!o->failed && (n = read(spool, o->buf, o->cap)) != 0) {
+		if (n < 0 && errno == EINTR)
+			continue;
+		if (n < 0) {
+			o->failed = 1;
+			o->err_no = errno;
+		} else
+			write_all(o, o->buf, (size_t)n);
+	}
+	if (close(o->fd) < 0 && !o->failed) {
+		o->failed = 1;
+		o->err_no = errno;
+	}
+	o->fd = spool;
+}
+
 int
 out_open(struct dm_out *o, const char *path, struct dm_err *e)
 {
+	struct stat st;
+	int saved;
+
 	memset(o, 0, sizeof *o);
 	o->cap = OUT_BUFSIZE;
 	if ((o->buf = malloc(o->cap)) == NULL)
@@ -55,19 +154,38 @@ out_open(struct dm_out *o, const char *path, struct dm_err *e)
 		o->fd = STDOUT_FILENO;
 		return 0;
 	}
-	if ((o->path = strdup(path)) == NULL ||
-	    (o->tmp = malloc(strlen(path) + 16)) == NULL)
+	if ((o->path = strdup(path)) == NULL)
 		goto nomem;
-	sprintf(o->tmp, "%s.tmpXXXXXX", path);
+	if (follow(path, &o->dest) < 0) {
+		if (errno == ENOMEM)
+			goto nomem;
+		saved = errno;
+		dm_errc(e, DM_ESYSTEM, path, 0, "%s", strerror(saved));
+		goto fail;
+	}
+	/*
+	 * Renaming over a FIFO or a device would put a file in its place:
+	 * those are written in place.  A directory stays with rename, which
+	 * refuses it.
+	 */
+	if (stat(o->dest, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+		o->spool = 1;
+		if ((o->fd = spool_open()) < 0) {
+			saved = errno;
+			dm_errc(e, DM_ESYSTEM, path, 0, "cannot create temporary file: %s",
+			    strerror(saved));
+			goto fail;
+		}
+		return 0;
+	}
+	if ((o->tmp = malloc(strlen(o->dest) + 16)) == NULL)
+		goto nomem;
+	sprintf(o->tmp, "%s.tmpXXXXXX", o->dest);
 	if ((o->fd = mkstemp(o->tmp)) < 0) {
-		int saved = errno;
+		saved = errno;
 		dm_errc(e, DM_ESYSTEM, path, 0, "cannot create temporary file: %s",
 		    strerror(saved));
-		free(o->tmp);
-		o->tmp = NULL;
-		free(o->path);
-		free(o->buf);
-		return -1;
+		goto fail;
 	}
 	/* mkstemp makes 0600; a replaced file gets the usual 0666 & ~umask */
 	{
@@ -77,9 +195,14 @@ out_open(struct dm_out *o, const char *path, struct dm_err *e)
 	}
 	return 0;
 nomem:
+	dm_errc(e, DM_ENOMEM, path, 0, "out of memory");
+fail:
+	free(o->tmp);
+	free(o->dest);
 	free(o->path);
 	free(o->buf);
-	return dm_errc(e, DM_ENOMEM, path, 0, "out of memory");
+	memset(o, 0, sizeof *o);
+	return -1;
 }
 
 int
@@ -101,12 +224,16 @@ out_close(struct dm_out *o, int commit, struct dm_err *e)
 
 	if (commit)
 		out_flush(o);
-	if (o->tmp) {
+	if (o->spool) {
+		if (commit && !o->failed)
+			spool_copy(o);
+		close(o->fd);
+	} else if (o->tmp) {
 		if (close(o->fd) < 0 && !o->failed) {
 			o->failed = 1;
 			o->err_no = errno;
 		}
-		if (commit && !o->failed && rename(o->tmp, o->path) < 0) {
+		if (commit && !o->failed && rename(o->tmp, o->dest) < 0) {
 			o->failed = 1;
 			o->err_no = errno;
 		}
@@ -125,6 +252,7 @@ out_close(struct dm_out *o, int commit, struct dm_err *e)
 		rc = dm_errc(e, DM_ESYSTEM, name, 0, "write error: %s", strerror(o->err_no));
 	free(o->buf);
 	free(o->tmp);
+	free(o->dest);
 	free(o->path);
 	memset(o, 0, sizeof *o);
 	return rc;

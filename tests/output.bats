@@ -1,0 +1,95 @@
+#!/usr/bin/env bats
+# What -o OUT does to what is there (dm(5), "Errors and output"): a
+# regular file is replaced atomically, keeping its mode (and owner and
+# group when the tool may set them); a symbolic link is followed and the
+# file it names replaced, the link kept; a FIFO or a device is written in
+# place, and only once the run has succeeded.  An interrupted run leaves
+# no temporary file.
+
+bats_require_minimum_version 1.5.0
+
+load bats-helpers
+
+setup() {
+	cd "$BATS_TEST_DIRNAME/.." || return 1
+	: "${BIN:=$PWD/bin}"
+	T=$(mktemp -d "${BATS_TMPDIR:-/tmp}/output.XXXXXX")
+}
+
+teardown() {
+	rm -rf "$T"
+}
+
+# no_tmp: nothing named *.tmp* is left in $T.
+no_tmp() {
+	local left
+	left=$(ls -a "$T" | grep '\.tmp' || true)
+	[ -z "$left" ] || { echo "left behind: $left"; return 1; }
+}
+
+@test "output: -o into a FIFO writes the output through it, the FIFO stays" {
+	command -v mkfifo >/dev/null || skip "no mkfifo"
+	mkfifo "$T/p"
+	timeout 10 cat "$T/p" > "$T/got" &
+	local reader=$!
+	run --separate-stderr timeout 10 "$BIN/dmeval" -n 5 -o "$T/p" data/circle.dm
+	wait "$reader"
+	[ "$status" -eq 0 ]
+	[ -p "$T/p" ]
+	"$BIN/dmeval" -n 5 data/circle.dm > "$T/want"
+	cmp "$T/want" "$T/got"
+	no_tmp
+}
+
+@test "output: -o into a FIFO writes nothing when the run fails" {
+	command -v mkfifo >/dev/null || skip "no mkfifo"
+	mkfifo "$T/p"
+	# the run fails before it opens the FIFO: a reader would wait forever,
+	# so none is started and the tool must not block on the open
+	run --separate-stderr timeout 10 "$BIN/dmeval" -o "$T/p" tests/bad/num-nan.dm
+	[ "$status" -eq 1 ]
+	[ -p "$T/p" ]
+	no_tmp
+}
+
+@test "output: -o into a character device writes in place, the device stays" {
+	mknod "$T/null" c 1 3 2>/dev/null || skip "mknod needs privileges here"
+	run --separate-stderr "$BIN/dmeval" -n 5 -o "$T/null" data/circle.dm
+	[ "$status" -eq 0 ]
+	[ -c "$T/null" ]
+	no_tmp
+	# and a write error on a device is reported like one on standard output
+	mknod "$T/full" c 1 7 2>/dev/null || skip "no /dev/full device numbers"
+	run --separate-stderr "$BIN/dmeval" -n 5 -o "$T/full" data/circle.dm
+	[ "$status" -eq 1 ]
+	[ -c "$T/full" ]
+	[ "$stderr" = "dmeval: $T/full: write error: No space left on device" ]
+}
+
+@test "output: -o through a symbolic link replaces the file it names, the link stays" {
+	mkdir "$T/d"
+	printf 'old\n' > "$T/d/real.dm"
+	ln -s d/real.dm "$T/link"
+	ln -s link "$T/link2"
+	run --separate-stderr "$BIN/dmeval" -n 5 -o "$T/link2" data/circle.dm
+	[ "$status" -eq 0 ]
+	[ -L "$T/link" ] && [ -L "$T/link2" ]
+	[ "$(readlink "$T/link")" = d/real.dm ]
+	"$BIN/dmeval" -n 5 data/circle.dm > "$T/want"
+	cmp "$T/want" "$T/d/real.dm"
+	# a dangling link: the file it names is made
+	ln -s new.dm "$T/d/dangling"
+	run --separate-stderr "$BIN/dmeval" -n 5 -o "$T/d/dangling" data/circle.dm
+	[ "$status" -eq 0 ]
+	[ -L "$T/d/dangling" ]
+	cmp "$T/want" "$T/d/new.dm"
+	# a loop is an error that leaves the links alone
+	ln -s loop2 "$T/loop1"
+	ln -s loop1 "$T/loop2"
+	run --separate-stderr "$BIN/dmeval" -n 5 -o "$T/loop1" data/circle.dm
+	[ "$status" -eq 1 ]
+	[ -L "$T/loop1" ] && [ -L "$T/loop2" ]
+	[[ "$stderr" == "dmeval: $T/loop1: "* ]]
+	no_tmp
+	rm -r "$T/d"
+}
