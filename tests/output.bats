@@ -93,3 +93,33 @@ no_tmp() {
 	no_tmp
 	rm -r "$T/d"
 }
+
+@test "output: -o keeps the mode of the file it replaces" {
+	"$BIN/dmeval" -n 5 data/circle.dm > "$T/s.dm"
+	chmod 600 "$T/s.dm"
+	run --separate-stderr "$BIN/dmsolve" -r -o "$T/s.dm" tests/bad/point-at-end.dm
+	[ "$status" -eq 0 ]
+	[ "$(stat -c %a "$T/s.dm")" = 600 ]
+	chmod 640 "$T/s.dm"
+	run --separate-stderr "$BIN/dmeval" -n 5 -o "$T/s.dm" data/circle.dm
+	[ "$status" -eq 0 ]
+	[ "$(stat -c %a "$T/s.dm")" = 640 ]
+	# through a link: the mode of the file it names
+	ln -s s.dm "$T/l"
+	run --separate-stderr "$BIN/dmeval" -n 5 -o "$T/l" data/circle.dm
+	[ "$status" -eq 0 ]
+	[ "$(stat -c %a "$T/s.dm")" = 640 ]
+	# a new file: 0666 less the umask, as before
+	(umask 022 && "$BIN/dmeval" -n 5 -o "$T/new.dm" data/circle.dm)
+	[ "$(stat -c %a "$T/new.dm")" = 644 ]
+	no_tmp
+}
+
+@test "output: -o run as root keeps the owner and group of the file it replaces" {
+	[ "$(id -u)" -eq 0 ] || skip "not root: chown is not ours to give"
+	"$BIN/dmeval" -n 5 data/circle.dm > "$T/s.dm"
+	chown 12345:23456 "$T/s.dm" || skip "chown refused"
+	run --separate-stderr "$BIN/dmeval" -n 5 -o "$T/s.dm" data/circle.dm
+	[ "$status" -eq 0 ]
+	[ "$(stat -c %u:%g "$T/s.dm")" = 12345:23456 ]
+}

@@ -144,7 +144,7 @@ int
 out_open(struct dm_out *o, const char *path, struct dm_err *e)
 {
 	struct stat st;
-	int saved;
+	int saved, exists;
 
 	memset(o, 0, sizeof *o);
 	o->cap = OUT_BUFSIZE;
@@ -168,7 +168,7 @@ out_open(struct dm_out *o, const char *path, struct dm_err *e)
 	 * those are written in place.  A directory stays with rename, which
 	 * refuses it.
 	 */
-	if (stat(o->dest, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+	if ((exists = stat(o->dest, &st) == 0) && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
 		o->spool = 1;
 		if ((o->fd = spool_open()) < 0) {
 			saved = errno;
@@ -187,8 +187,20 @@ out_open(struct dm_out *o, const char *path, struct dm_err *e)
 		    strerror(saved));
 		goto fail;
 	}
-	/* mkstemp makes 0600; a replaced file gets the usual 0666 & ~umask */
-	{
+	if (exists && S_ISREG(st.st_mode)) {
+		/*
+		 * The replacement keeps what the replaced file had: its owner
+		 * and group where we may give them (root; else the file
+		 * becomes ours), then its mode, after fchown, which may
+		 * clear set-id bits.
+		 */
+		if (fchown(o->fd, st.st_uid, st.st_gid) < 0 &&
+		    fchown(o->fd, (uid_t)-1, st.st_gid) < 0) {
+			/* not ours to give: the usual owner and group */
+		}
+		fchmod(o->fd, st.st_mode & 07777);
+	} else {
+		/* mkstemp makes 0600; a new file gets the usual 0666 & ~umask */
 		mode_t um = umask(0);
 		umask(um);
 		fchmod(o->fd, 0666 & ~um);

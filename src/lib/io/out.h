@@ -33,7 +33,8 @@ struct dm_out {
  * "-".  Symbolic links in path's last component are followed (at most
  * 40).  A regular file, or a name that does not exist, is written to a
  * temporary file in the same directory (o->tmp) and renamed over it by
- * out_close(o, 1, e).  Anything else (a FIFO, a device) is written to an
+ * out_close(o, 1, e); a replaced file's mode is kept, and its owner and
+ * group where the process may give them (root).  Anything else (a FIFO, a device) is written to an
  * unlinked temporary file in $TMPDIR or /tmp, copied into it by
  * out_close(o, 1, e).  O(1) system calls.  0, or -1 with e filled (no
  * memory, a symbolic link loop, the temporary file cannot be made); after
