@@ -5,6 +5,7 @@
  * library: only here and in the tools may a function print or exit.
  */
 #include <errno.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -172,18 +173,94 @@ cli_doubles(const char *s, int n, double *x)
 	return 0;
 }
 
+/*
+ * The temporary file of an -o run, removed when a signal ends the run.
+ * The handler may only make async-signal-safe calls (POSIX 2.4.3): the
+ * name is kept in a static buffer, and the handler unlinks it and raises
+ * the signal again with the default action (SA_RESETHAND), so that the
+ * tool still dies of it.
+ */
+static const int endsigs[] = { SIGHUP, SIGINT, SIGTERM };
+static char sigtmp[4096];
+static volatile sig_atomic_t sigarmed;
+
+static void
+on_endsig(int sig)
+{
+	if (sigarmed)
+		unlink(sigtmp);
+	raise(sig);
+}
+
+/* Block the signals that end a run (how = SIG_BLOCK), or restore old. */
+static void
+endsigs_mask(int how, sigset_t *old)
+{
+	sigset_t set;
+	size_t i;
+
+	if (how == SIG_BLOCK) {
+		sigemptyset(&set);
+		for (i = 0; i < sizeof endsigs / sizeof endsigs[0]; i++)
+			sigaddset(&set, endsigs[i]);
+		sigprocmask(SIG_BLOCK, &set, old);
+	} else
+		sigprocmask(SIG_SETMASK, old, NULL);
+}
+
+/* Arm the handler for tmp; a signal ignored at the start (nohup) stays so. */
+static void
+endsigs_arm(const char *tmp)
+{
+	struct sigaction sa, old;
+	size_t i;
+
+	if (tmp == NULL || strlen(tmp) >= sizeof sigtmp)
+		return;
+	memcpy(sigtmp, tmp, strlen(tmp) + 1);
+	sigarmed = 1;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_endsig;
+	sigemptyset(&sa.sa_mask);
+	sa.sa_flags = SA_RESETHAND | SA_NODEFER;
+	for (i = 0; i < sizeof endsigs / sizeof endsigs[0]; i++)
+		if (sigaction(endsigs[i], NULL, &old) == 0 && old.sa_handler != SIG_IGN)
+			sigaction(endsigs[i], &sa, NULL);
+}
+
 int
 cli_write(const char *path, cli_writer *fn, const void *what, struct dm_err *e)
 {
 	struct dm_out o;
+	sigset_t old;
+	int rc;
 
-	if (out_open(&o, path, e) < 0)
+	/*
+	 * Between mkstemp and the arming, and between the rename (or the
+	 * unlink) and the disarming, the signals wait: no moment leaves a
+	 * temporary file behind, none unlinks a name no longer ours.  A FIFO
+	 * or a device leaves nothing (out.c): its close, which may wait for
+	 * a reader, stays interruptible.
+	 */
+	endsigs_mask(SIG_BLOCK, &old);
+	rc = out_open(&o, path, e);
+	if (rc == 0)
+		endsigs_arm(o.tmp);
+	endsigs_mask(SIG_SETMASK, &old);
+	if (rc < 0)
 		return -1;
-	if (fn(&o, what, e) < 0) {
+	rc = fn(&o, what, e);
+	if (sigarmed)
+		endsigs_mask(SIG_BLOCK, &old);
+	if (rc < 0)
 		out_close(&o, 0, NULL);
-		return -1;
+	else
+		rc = out_close(&o, 1, e);
+	if (sigarmed) {
+		sigarmed = 0;
+		endsigs_mask(SIG_SETMASK, &old);
 	}
-	return out_close(&o, 1, e);
+	return rc;
 }
 
 int

@@ -85,9 +85,11 @@ int cli_ints(const char *s, int sep, int n, long min, long max, long *v);
 
 /*
  * Write through fn what it is given to path (NULL or "-": standard output,
- * else replaced atomically): 0, or -1 with e filled when fn fails (it
- * returns -1 with e filled) or the output cannot be written; then nothing
- * reaches path.
+ * else as out_open says: a regular file replaced atomically, a FIFO or a
+ * device written in place once fn is done): 0, or -1 with e filled when
+ * fn fails (it returns -1 with e filled) or the output cannot be written;
+ * then nothing reaches path.  SIGHUP, SIGINT or SIGTERM during the run
+ * remove the temporary file before the signal ends the process.
  */
 typedef int cli_writer(struct dm_out *o, const void *what, struct dm_err *e);
 int cli_write(const char *path, cli_writer *fn, const void *what, struct dm_err *e);

@@ -123,3 +123,45 @@ no_tmp() {
 	[ "$status" -eq 0 ]
 	[ "$(stat -c %u:%g "$T/s.dm")" = 12345:23456 ]
 }
+
+# killed SIG: a long -o run into $T/f.dm, killed with SIG once its
+# temporary file is there, dies of SIG and leaves no temporary file (nor
+# f.dm).
+killed() {
+	local pid i st=0
+	# a background job of a shell without job control starts with SIGINT
+	# ignored, which the tool keeps (below): give it the default back
+	env --default-signal=INT true 2>/dev/null || skip "env has no --default-signal"
+	env --default-signal=INT "$BIN/dmeval" -n 300000000 -o "$T/f.dm" data/circle.dm 2>"$T/err" &
+	pid=$!
+	for i in $(seq 100); do
+		ls "$T" | grep -q '^f\.dm\.tmp' && break
+		sleep 0.05
+	done
+	ls "$T" | grep -q '^f\.dm\.tmp' || { echo "no temporary file seen"; kill -KILL "$pid"; return 1; }
+	sleep 0.2
+	kill -"$1" "$pid"
+	wait "$pid" || st=$?
+	[ "$st" -eq $((128 + $(kill -l "$1"))) ] || { echo "$1: status $st: $(cat "$T/err")"; return 1; }
+	[ ! -e "$T/f.dm" ]
+	no_tmp
+}
+
+@test "output: an -o run killed by SIGINT, SIGTERM or SIGHUP leaves no temporary file" {
+	killed INT
+	killed TERM
+	killed HUP
+}
+
+@test "output: a signal ignored when the tool starts stays ignored" {
+	# nohup's SIGHUP: the tool must not take the signal back
+	local pid st=0
+	(trap '' HUP; exec "$BIN/dmeval" -n 3000000 -o "$T/f.dm" data/circle.dm) &
+	pid=$!
+	sleep 0.2
+	kill -HUP "$pid" 2>/dev/null || true
+	wait "$pid" || st=$?
+	[ "$st" -eq 0 ]
+	[ -s "$T/f.dm" ]
+	no_tmp
+}
