@@ -124,6 +124,28 @@ cli_getopt(int argc, char *argv[], const char *optstring, const char *usage,
 	return -1;
 }
 
+void
+cli_stdin_once(const char *usage, const struct cli_io *io, int opt,
+    const char *const *args, int n)
+{
+	int i, seen = 0;
+
+	for (i = 0; i < n; i++) {
+		if (strcmp(args[i], "-") != 0)
+			continue;
+		if (seen)
+			cli_usage(usage, "-%c - twice: standard input can be read once", opt);
+		seen = 1;
+	}
+	if (!seen)
+		return;
+	if (io->in == NULL)
+		cli_usage(usage, "-%c -: standard input is already the input "
+		    "(no FILE given)", opt);
+	if (strcmp(io->in, "-") == 0)
+		cli_usage(usage, "-%c -: standard input is already the input FILE", opt);
+}
+
 int
 cli_double(const char *s, double *x)
 {

@@ -71,6 +71,15 @@ int cli_getopt(int argc, char *argv[], const char *optstring, const char *usage,
     struct cli_io *io);
 
 /*
+ * Standard input can be read once.  args[0..n) are the file arguments of
+ * the tool's option -opt, "-" naming standard input; io->in is FILE (NULL
+ * or "-": standard input).  When two of them name standard input: a usage
+ * error (exit 2) that says which.  O(n).
+ */
+void cli_stdin_once(const char *usage, const struct cli_io *io, int opt,
+    const char *const *args, int n);
+
+/*
  * Option arguments, read with the format's number syntax.  Each returns 0,
  * or -1 when s is not of the form (the caller calls cli_badarg); on -1 the
  * outputs may have been written.

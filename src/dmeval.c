@@ -351,6 +351,7 @@ parse(int argc, char *argv[], struct params *pa)
 	}
 	if (pa->np > 0 && (pa->nt > 0 || pa->file))
 		cli_usage(usage, "-p does not combine with -t or -f");
+	cli_stdin_once(usage, &pa->io, 'f', &pa->file, pa->file ? 1 : 0);
 }
 
 /* The blocks of every object, two blank lines apart (gnuplot's index). */

@@ -106,6 +106,7 @@ parse(int argc, char *argv[], struct opts *op)
 			break;
 		}
 	}
+	cli_stdin_once(usage, &op->io, 'c', op->cfile, op->nc);
 	if (gflag && !so->rest)
 		cli_usage(usage, "-g needs rest mode (-r)");
 	if (so->alpha == 0 && so->beta == 0)

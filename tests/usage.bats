@@ -109,3 +109,29 @@ bad() {
 	bad dmfit m arc "chord, centripetal or uniform"
 	bad dmfit l -1 "a number >= 0"
 }
+
+# twice TOOL ARGS...: TOOL ARGS < data/circle.dm names standard input twice:
+# exit 2, the problem on the first line, then the usage.
+twice() {
+	local t=$1
+	shift
+	run_failing 2 "$BIN/$t" "$@" < "$BATS_TEST_DIRNAME/../data/circle.dm" || return 1
+	[[ "${stderr_lines[0]}" == "$t: "*"standard input"* ]] &&
+	    [[ "${stderr_lines[1]}" == "usage: $t "* ]] ||
+	    { echo "$t $*: $stderr"; return 1; }
+}
+
+@test "usage: standard input named by two operands is a usage error" {
+	twice dmeval -f -
+	twice dmeval -f - -
+	twice dmsolve -c -
+	twice dmsolve -c - -
+	twice dmsolve -c "$BATS_TEST_DIRNAME/bad/loose-only.dm" -c - -
+	twice dmsolve -c - -c - "$BATS_TEST_DIRNAME/bad/point-at-end.dm"
+	# once is fine: the option's file from standard input, FILE named
+	local d=$BATS_TEST_DIRNAME
+	run --separate-stderr "$BIN/dmeval" -f - "$d/../data/circle.dm" <<< "0.5"
+	[ "$status" -eq 0 ] && [ "${#lines[@]}" -eq 1 ]
+	run --separate-stderr "$BIN/dmsolve" -x -c - "$d/bad/point-at-end.dm" < "$d/bad/loose-only.dm"
+	[ "$status" -eq 0 ] && [[ "$output" == "dm 1"*"curve"* ]]
+}
