@@ -92,8 +92,16 @@ cli_badarg(const char *usage, int opt, const char *arg, const char *what, ...)
 void
 cli_help(const char *usage)
 {
+	struct dm_err e;
+	int saved;
+
 	printf("usage: %s\n", usage);
-	exit(fflush(stdout) == 0 ? 0 : EXIT_BADINPUT);
+	if (fflush(stdout) == 0 && !ferror(stdout))
+		exit(0);
+	/* said as out_close says every other write error */
+	saved = errno;
+	dm_errc(&e, DM_ESYSTEM, "<stdout>", 0, "write error: %s", strerror(saved));
+	cli_fail(&e);
 }
 
 int

@@ -135,3 +135,12 @@ twice() {
 	run --separate-stderr "$BIN/dmsolve" -x -c - "$d/bad/point-at-end.dm" < "$d/bad/loose-only.dm"
 	[ "$status" -eq 0 ] && [[ "$output" == "dm 1"*"curve"* ]]
 }
+
+@test "usage: -h into a full disk (/dev/full) is exit 1 and the write error" {
+	[ -w /dev/full ] || skip "no /dev/full"
+	for t in $TOOLS; do
+		run --separate-stderr sh -c 'exec "$1" -h > /dev/full' sh "$BIN/$t"
+		[ "$status" -eq 1 ] && [ "$stderr" = "$t: <stdout>: write error: No space left on device" ] ||
+		    { echo "$t -h > /dev/full: status $status, stderr '$stderr'"; false; }
+	done
+}
