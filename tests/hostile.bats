@@ -322,3 +322,40 @@ every_case() {
 	# dmsolve catches the overflow itself and names the drag
 	grep -q "^dmsolve: tests/bad/drag-to-1e300.dm:9: the solution overflows" "$T/err"
 }
+
+# Input encodings.
+
+@test "input: a UTF-8 byte-order mark before the first line is skipped, elsewhere it is text" {
+	local bom
+	bom=$(printf '\357\273\277')
+	# dm(5), through every reader of lines.c: the format, .ibl, point
+	# columns, the -f parameters
+	{ printf '%s' "$bom"; cat data/circle.dm; } > "$T/bom.dm"
+	"$BIN/dmeval" -n 7 data/circle.dm > "$T/want"
+	"$BIN/dmeval" -n 7 "$T/bom.dm" > "$T/got"
+	cmp "$T/want" "$T/got"
+	"$BIN/dmeval" -n 7 < "$T/bom.dm" > "$T/got"
+	cmp "$T/want" "$T/got"
+	{ printf '%s' "$bom"; cat data/face/face.ibl; } > "$T/bom.ibl"
+	"$BIN/ibltodm" data/face/face.ibl > "$T/want"
+	"$BIN/ibltodm" "$T/bom.ibl" > "$T/got"
+	cmp "$T/want" "$T/got"
+	{ printf '%s' "$bom"; cat data/scan.xyz; } > "$T/bom.xyz"
+	"$BIN/dmfit" -n 8 data/scan.xyz > "$T/want"
+	"$BIN/dmfit" -n 8 "$T/bom.xyz" > "$T/got"
+	cmp "$T/want" "$T/got"
+	printf '%s0.25\n0.5\n' "$bom" > "$T/t.txt"
+	"$BIN/dmeval" -t 0.25 -t 0.5 data/circle.dm > "$T/want"
+	"$BIN/dmeval" -f "$T/t.txt" data/circle.dm > "$T/got"
+	cmp "$T/want" "$T/got"
+	# a mark on the first line only: on the second it is an unknown keyword
+	{ echo 'dm 1'; printf '%s' "$bom"; sed 1d data/circle.dm; } > "$T/bom2.dm"
+	bounded /dev/null "$T/out" "$T/err" "$BIN/dmeval" "$T/bom2.dm"
+	[ "$st" -eq 1 ]
+	grep -q "^dmeval: $T/bom2.dm:2: unknown keyword" "$T/err"
+	# and only one mark
+	{ printf '%s%s' "$bom" "$bom"; cat data/circle.dm; } > "$T/bom3.dm"
+	bounded /dev/null "$T/out" "$T/err" "$BIN/dmeval" "$T/bom3.dm"
+	[ "$st" -eq 1 ]
+	grep -q "^dmeval: $T/bom3.dm:1: unknown keyword" "$T/err"
+}

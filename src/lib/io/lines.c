@@ -121,6 +121,11 @@ lines_next(struct lines *l, struct dm_err *e)
 			return dm_errf(e, l->name, l->lineno, "NUL byte in line");
 		if (len > 0 && line[len - 1] == '\r')
 			len--;
+		/* a UTF-8 byte-order mark, as Windows editors write it: once, first */
+		if (l->lineno == 1 && len >= 3 && memcmp(line, "\357\273\277", 3) == 0) {
+			line += 3;
+			len -= 3;
+		}
 		line[len] = '\0';
 		tokenize(l, line);
 		if (l->ntok == 0 && strspn(line, " \t") == len)

@@ -4,7 +4,8 @@
  * Input is read in large blocks and each line is split in place (no copy,
  * no allocation per line).  The lexical rules are those of dm(5): '#'
  * starts a comment, tokens are separated by spaces or tabs, a CR before
- * the LF is dropped, lines are at most DM_MAXLINE bytes and hold no NUL.
+ * the LF is dropped, a UTF-8 byte-order mark at the start of the first
+ * line is skipped, lines are at most DM_MAXLINE bytes and hold no NUL.
  */
 #ifndef DM_LINES_H
 #define DM_LINES_H
