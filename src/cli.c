@@ -169,15 +169,14 @@ cli_int(const char *s, long min, long max, long *v)
 int
 cli_ints(const char *s, int sep, int n, long min, long max, long *v)
 {
-	char *end;
+	const char *end;
 	int i;
 
 	for (i = 0; i < n; i++) {
-		errno = 0;
-		v[i] = strtol(s, &end, 10);
-		if (end == s || errno == ERANGE || v[i] < min || v[i] > max)
-			return -1;
-		if (*end != (i == n - 1 ? '\0' : sep))
+		end = i == n - 1 ? s + strlen(s) : strchr(s, sep);
+		/* the format's integers: no sign, no space, as "degree +3" */
+		if (end == NULL || num_parse_uint(s, (size_t)(end - s), &v[i]) != NUM_OK ||
+		    v[i] < min || v[i] > max)
 			return -1;
 		s = end + 1;
 	}

@@ -87,7 +87,10 @@ void cli_stdin_once(const char *usage, const struct cli_io *io, int opt,
 int cli_double(const char *s, double *x);
 /* Exactly n numbers separated by commas: "1,2,3". */
 int cli_doubles(const char *s, int n, double *x);
-/* A decimal whole number from min to max (strtol(3)'s syntax). */
+/*
+ * A whole number from min to max in the syntax of dm(5)'s integers
+ * (num_parse_uint: decimal digits, no sign, no space).
+ */
 int cli_int(const char *s, long min, long max, long *v);
 /* Exactly n of them separated by sep: "3,4" (sep ','), "640x480" ('x'). */
 int cli_ints(const char *s, int sep, int n, long min, long max, long *v);

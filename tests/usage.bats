@@ -144,3 +144,21 @@ twice() {
 		    { echo "$t -h > /dev/full: status $status, stderr '$stderr'"; false; }
 	done
 }
+
+@test "usage: whole-number option arguments are unsigned digits, as in dm(5)" {
+	# dm(5) refuses "degree +3" and " 3": so do the options
+	bad dmeval n " 5" "N or NU,NV, whole numbers from 1 to 1000000000"
+	bad dmeval n +5 "N or NU,NV, whole numbers from 1 to 1000000000"
+	bad dmeval n 5,+5 "N or NU,NV, whole numbers from 1 to 1000000000"
+	bad dmeval d +1 "an order from 0 to 24"
+	bad dmdxf n " 5" "N or NU,NV, whole numbers from 1 to 1000000"
+	bad dmsvg s +640x480 "WIDTHxHEIGHT, each from 1 to 20000"
+	bad dmsvg s "640x 480" "WIDTHxHEIGHT, each from 1 to 20000"
+	bad dmfit p +3 "a degree from 1 to 24"
+	bad dmknot p " 3" "a degree from 1 to 24"
+	bad dmloft q +3 "a degree from 1 to 24"
+	bad ibltodm p +3 "a degree from 1 to 24"
+	# leading zeros are digits, in dm(5) as here
+	run --separate-stderr "$BIN/dmeval" -n 05 "$BATS_TEST_DIRNAME/../data/circle.dm"
+	[ "$status" -eq 0 ] && [ "${#lines[@]}" -eq 5 ]
+}

@@ -65,6 +65,14 @@ ints(void)
 	    "cli_int refuses what is not a whole number");
 	snprintf(big, sizeof big, "%ld0", LONG_MAX);
 	ok(cli_int(big, 0, LONG_MAX, v) < 0, "cli_int refuses a number past LONG_MAX");
+	/* dm(5)'s integers are unsigned digits: what strtol would also take */
+	ok(cli_int(" 5", 0, 9, v) < 0 && cli_int("\t5", 0, 9, v) < 0 &&
+	    cli_int("+5", 0, 9, v) < 0 && cli_int("-0", 0, 9, v) < 0 &&
+	    cli_int("\n5", 0, 9, v) < 0,
+	    "cli_int refuses a sign or leading space, as dm(5) refuses degree +3");
+	ok(cli_int("05", 0, 9, v) == 0 && v[0] == 5, "cli_int reads leading zeros, as dm(5) does");
+	snprintf(big, sizeof big, "%ld", LONG_MAX);
+	ok(cli_int(big, 0, LONG_MAX, v) == 0 && v[0] == LONG_MAX, "cli_int reads LONG_MAX");
 
 	ok(cli_ints("3,4", ',', 2, 1, 10, v) == 0 && v[0] == 3 && v[1] == 4,
 	    "cli_ints reads 3,4");
@@ -81,6 +89,9 @@ ints(void)
 	    "cli_ints refuses either number outside the range");
 	ok(cli_ints("0x10", 'x', 2, 0, 100, v) == 0 && v[0] == 0 && v[1] == 10,
 	    "cli_ints: 0x10 with sep x is 0 and 10, not hexadecimal");
+	ok(cli_ints("3, 4", ',', 2, 1, 10, v) < 0 && cli_ints("3,+4", ',', 2, 1, 10, v) < 0 &&
+	    cli_ints("+3,4", ',', 2, 1, 10, v) < 0 && cli_ints(" 3,4", ',', 2, 1, 10, v) < 0,
+	    "cli_ints refuses a sign or a space in either number");
 }
 
 /* cli_getopt over argv (NULL-terminated), the tool's options in opts. */

@@ -1,5 +1,6 @@
 /*
- * test_num.c - num_format and num_parse against the C library.
+ * test_num.c - num_format and num_parse against the C library, and
+ * num_parse_uint against its syntax.
  *
  * The truths are independent of num.c: glibc's printf %.Ne (correctly
  * rounded to N digits) and strtod (correctly rounded reading).  For each
@@ -35,11 +36,13 @@
 #define num_format num_format_portable
 #define num_parse num_parse_portable
 #define num_text num_text_portable
+#define num_parse_uint num_parse_uint_portable
 #define NUM_PORTABLE 1
 #include "num.c"
 #undef num_format
 #undef num_parse
 #undef num_text
+#undef num_parse_uint
 
 /* splitmix64: raw 64-bit patterns, the same on every machine. */
 static uint64_t t_state = 0x243f6a8885a308d3ULL;
@@ -660,6 +663,39 @@ syntax(void)
 	    "underflow to zero or a subnormal is not an error");
 }
 
+/* The unsigned integers of dm(5) (degrees, sizes) and of the option counts. */
+static void
+uints(void)
+{
+	static const char *const bad[] = {
+		"", "+5", "-5", "-0", " 5", "5 ", "\t5", "5x", "0x10", "1e3", "1.", "٣",
+	};
+	char big[64];
+	size_t i;
+	long v;
+	int bad_ok = 1;
+
+	for (i = 0; i < sizeof bad / sizeof bad[0]; i++)
+		if (num_parse_uint(bad[i], strlen(bad[i]), &v) != NUM_SYNTAX) {
+			bad_ok = 0;
+			diag("accepted \"%s\"", bad[i]);
+		}
+	ok(bad_ok, "num_parse_uint: %zu tokens that are not unsigned digits give NUM_SYNTAX",
+	    sizeof bad / sizeof bad[0]);
+	ok(num_parse_uint("0", 1, &v) == NUM_OK && v == 0 &&
+	    num_parse_uint("007", 3, &v) == NUM_OK && v == 7 &&
+	    num_parse_uint("123456", 6, &v) == NUM_OK && v == 123456,
+	    "num_parse_uint reads 0, 007, 123456");
+	ok(num_parse_uint("12x", 2, &v) == NUM_OK && v == 12, "num_parse_uint reads s[0..len) only");
+	snprintf(big, sizeof big, "%ld", LONG_MAX);
+	ok(num_parse_uint(big, strlen(big), &v) == NUM_OK && v == LONG_MAX,
+	    "num_parse_uint reads LONG_MAX");
+	snprintf(big, sizeof big, "%ld0", LONG_MAX);
+	v = 42;
+	ok(num_parse_uint(big, strlen(big), &v) == NUM_RANGE && v == 42,
+	    "num_parse_uint: past LONG_MAX is NUM_RANGE, *v left alone");
+}
+
 /* Expected strings worked out by hand from the layout of num.h. */
 static void
 layout(void)
@@ -710,6 +746,7 @@ main(void)
 
 	layout();
 	syntax();
+	uints();
 	hard_cases();
 	long_tokens();
 	families(N);

@@ -647,6 +647,29 @@ num_parse(const char *s, size_t len, double *x)
 	return parse_slow(s, &sc, x);
 }
 
+int
+num_parse_uint(const char *s, size_t len, long *v)
+{
+	long x = 0;
+	size_t k;
+	int d;
+
+	if (len == 0)
+		return NUM_SYNTAX;
+	for (k = 0; k < len; k++) {
+		if (s[k] < '0' || s[k] > '9')
+			return NUM_SYNTAX;
+	}
+	for (k = 0; k < len; k++) {
+		d = s[k] - '0';
+		if (x > (LONG_MAX - d) / 10)
+			return NUM_RANGE;
+		x = 10 * x + d;
+	}
+	*v = x;
+	return NUM_OK;
+}
+
 struct num_buf
 num_text(double x)
 {

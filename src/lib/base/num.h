@@ -52,4 +52,12 @@ enum { NUM_OK = 0, NUM_SYNTAX = -1, NUM_RANGE = -2 };
  */
 int num_parse(const char *s, size_t len, double *x);
 
+/*
+ * Read an unsigned integer of the format's syntax, decimal digits only
+ * (no sign, no space: "degree +3" is an error), from s[0..len).  NUM_OK
+ * with *v set, NUM_SYNTAX for anything else, NUM_RANGE above LONG_MAX.
+ * O(len).  The one integer reader of the format and of the options.
+ */
+int num_parse_uint(const char *s, size_t len, long *v);
+
 #endif

@@ -84,15 +84,9 @@ static int
 integer(struct parser *ps, int i, long min, long max, const char *what, long *v)
 {
 	const char *s = tok(ps, i);
-	long x = 0;
-	size_t k;
+	long x;
 
-	for (k = 0; s[k] >= '0' && s[k] <= '9'; k++) {
-		if (x > 1000000000000L)	/* far above every limit; no overflow */
-			break;
-		x = 10 * x + (s[k] - '0');
-	}
-	if (k == 0 || s[k] != '\0' || x < min || x > max) {
+	if (num_parse_uint(s, ps->in.toklen[i], &x) != NUM_OK || x < min || x > max) {
 		char q[64];
 		return dm_errf(ps->e, FILE_LINE(ps),
 		    "%s must be an integer from %ld to %ld, not %s", what, min, max,
