@@ -44,8 +44,13 @@ no_tmp() {
 @test "output: -o into a FIFO writes nothing when the run fails" {
 	command -v mkfifo >/dev/null || skip "no mkfifo"
 	mkfifo "$T/p"
-	# the run fails before it opens the FIFO: a reader would wait forever,
-	# so none is started and the tool must not block on the open
+	# the run fails once its output is open (an energy that overflows as
+	# it is written): no reader is started, and the tool must not open
+	# the FIFO, which would wait for one
+	printf 'curve\ndegree 1\nknots 0 0 1 1\ncp 0 0 0\ncp 1e300 0 0\nend\n' > "$T/big.dm"
+	run --separate-stderr timeout 10 "$BIN/dmstiff" -e -o "$T/p" "$T/big.dm"
+	[ "$status" -eq 1 ]
+	[[ "$stderr" == *"not finite"* ]]
 	run --separate-stderr timeout 10 "$BIN/dmeval" -o "$T/p" tests/bad/num-nan.dm
 	[ "$status" -eq 1 ]
 	[ -p "$T/p" ]
