@@ -71,6 +71,18 @@ no_tmp() {
 	[ "$stderr" = "dmeval: $T/full: write error: No space left on device" ]
 }
 
+@test "output: -o /dev/stdout into a pipe writes through the pipe, /dev/stdout stays" {
+	[ -e /dev/stdout ] || skip "no /dev/stdout"
+	local before after
+	before=$(ls -l /dev/stdout)
+	"$BIN/dmeval" -n 5 -o /dev/stdout data/circle.dm | cat > "$T/got"
+	after=$(ls -l /dev/stdout)
+	[ "$before" = "$after" ]
+	"$BIN/dmeval" -n 5 data/circle.dm > "$T/want"
+	cmp "$T/want" "$T/got"
+	! ls /dev | grep -q '^stdout\.tmp'
+}
+
 @test "output: -o through a symbolic link replaces the file it names, the link stays" {
 	mkdir "$T/d"
 	printf 'old\n' > "$T/d/real.dm"

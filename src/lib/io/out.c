@@ -156,20 +156,17 @@ out_open(struct dm_out *o, const char *path, struct dm_err *e)
 	}
 	if ((o->path = strdup(path)) == NULL)
 		goto nomem;
-	if (follow(path, &o->dest) < 0) {
-		if (errno == ENOMEM)
-			goto nomem;
-		saved = errno;
-		dm_errc(e, DM_ESYSTEM, path, 0, "%s", strerror(saved));
-		goto fail;
-	}
 	/*
 	 * Renaming over a FIFO or a device would put a file in its place:
-	 * those are written in place.  A directory stays with rename, which
-	 * refuses it.
+	 * those are written in place, through path itself, which open
+	 * follows as the kernel does (/dev/stdout and /proc's links name no
+	 * file that readlink could give).  A directory stays with rename,
+	 * which refuses it.
 	 */
-	if ((exists = stat(o->dest, &st) == 0) && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+	if ((exists = stat(path, &st) == 0) && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
 		o->spool = 1;
+		if ((o->dest = strdup(path)) == NULL)
+			goto nomem;
 		if ((o->fd = spool_open()) < 0) {
 			saved = errno;
 			dm_errc(e, DM_ESYSTEM, path, 0, "cannot create temporary file: %s",
@@ -177,6 +174,13 @@ out_open(struct dm_out *o, const char *path, struct dm_err *e)
 			goto fail;
 		}
 		return 0;
+	}
+	if (follow(path, &o->dest) < 0) {
+		if (errno == ENOMEM)
+			goto nomem;
+		saved = errno;
+		dm_errc(e, DM_ESYSTEM, path, 0, "%s", strerror(saved));
+		goto fail;
 	}
 	if ((o->tmp = malloc(strlen(o->dest) + 16)) == NULL)
 		goto nomem;
