@@ -5,6 +5,7 @@
  * library: only here and in the tools may a function print or exit.
  */
 #include <errno.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -91,8 +92,16 @@ cli_badarg(const char *usage, int opt, const char *arg, const char *what, ...)
 void
 cli_help(const char *usage)
 {
+	struct dm_err e;
+	int saved;
+
 	printf("usage: %s\n", usage);
-	exit(fflush(stdout) == 0 ? 0 : EXIT_BADINPUT);
+	if (fflush(stdout) == 0 && !ferror(stdout))
+		exit(0);
+	/* said as out_close says every other write error */
+	saved = errno;
+	dm_errc(&e, DM_ESYSTEM, "<stdout>", 0, "write error: %s", strerror(saved));
+	cli_fail(&e);
 }
 
 int
@@ -123,6 +132,28 @@ cli_getopt(int argc, char *argv[], const char *optstring, const char *usage,
 	return -1;
 }
 
+void
+cli_stdin_once(const char *usage, const struct cli_io *io, int opt,
+    const char *const *args, int n)
+{
+	int i, seen = 0;
+
+	for (i = 0; i < n; i++) {
+		if (strcmp(args[i], "-") != 0)
+			continue;
+		if (seen)
+			cli_usage(usage, "-%c - twice: standard input can be read once", opt);
+		seen = 1;
+	}
+	if (!seen)
+		return;
+	if (io->in == NULL)
+		cli_usage(usage, "-%c -: standard input is already the input "
+		    "(no FILE given)", opt);
+	if (strcmp(io->in, "-") == 0)
+		cli_usage(usage, "-%c -: standard input is already the input FILE", opt);
+}
+
 int
 cli_double(const char *s, double *x)
 {
@@ -138,15 +169,14 @@ cli_int(const char *s, long min, long max, long *v)
 int
 cli_ints(const char *s, int sep, int n, long min, long max, long *v)
 {
-	char *end;
+	const char *end;
 	int i;
 
 	for (i = 0; i < n; i++) {
-		errno = 0;
-		v[i] = strtol(s, &end, 10);
-		if (end == s || errno == ERANGE || v[i] < min || v[i] > max)
-			return -1;
-		if (*end != (i == n - 1 ? '\0' : sep))
+		end = i == n - 1 ? s + strlen(s) : strchr(s, sep);
+		/* the format's integers: no sign, no space, as "degree +3" */
+		if (end == NULL || num_parse_uint(s, (size_t)(end - s), &v[i]) != NUM_OK ||
+		    v[i] < min || v[i] > max)
 			return -1;
 		s = end + 1;
 	}
@@ -172,18 +202,94 @@ cli_doubles(const char *s, int n, double *x)
 	return 0;
 }
 
+/*
+ * The temporary file of an -o run, removed when a signal ends the run.
+ * The handler may only make async-signal-safe calls (POSIX 2.4.3): the
+ * name is kept in a static buffer, and the handler unlinks it and raises
+ * the signal again with the default action (SA_RESETHAND), so that the
+ * tool still dies of it.
+ */
+static const int endsigs[] = { SIGHUP, SIGINT, SIGTERM };
+static char sigtmp[4096];
+static volatile sig_atomic_t sigarmed;
+
+static void
+on_endsig(int sig)
+{
+	if (sigarmed)
+		unlink(sigtmp);
+	raise(sig);
+}
+
+/* Block the signals that end a run (how = SIG_BLOCK), or restore old. */
+static void
+endsigs_mask(int how, sigset_t *old)
+{
+	sigset_t set;
+	size_t i;
+
+	if (how == SIG_BLOCK) {
+		sigemptyset(&set);
+		for (i = 0; i < sizeof endsigs / sizeof endsigs[0]; i++)
+			sigaddset(&set, endsigs[i]);
+		sigprocmask(SIG_BLOCK, &set, old);
+	} else
+		sigprocmask(SIG_SETMASK, old, NULL);
+}
+
+/* Arm the handler for tmp; a signal ignored at the start (nohup) stays so. */
+static void
+endsigs_arm(const char *tmp)
+{
+	struct sigaction sa, old;
+	size_t i;
+
+	if (tmp == NULL || strlen(tmp) >= sizeof sigtmp)
+		return;
+	memcpy(sigtmp, tmp, strlen(tmp) + 1);
+	sigarmed = 1;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_endsig;
+	sigemptyset(&sa.sa_mask);
+	sa.sa_flags = SA_RESETHAND | SA_NODEFER;
+	for (i = 0; i < sizeof endsigs / sizeof endsigs[0]; i++)
+		if (sigaction(endsigs[i], NULL, &old) == 0 && old.sa_handler != SIG_IGN)
+			sigaction(endsigs[i], &sa, NULL);
+}
+
 int
 cli_write(const char *path, cli_writer *fn, const void *what, struct dm_err *e)
 {
 	struct dm_out o;
+	sigset_t old;
+	int rc;
 
-	if (out_open(&o, path, e) < 0)
+	/*
+	 * Between mkstemp and the arming, and between the rename (or the
+	 * unlink) and the disarming, the signals wait: no moment leaves a
+	 * temporary file behind, none unlinks a name no longer ours.  A FIFO
+	 * or a device leaves nothing (out.c): its close, which may wait for
+	 * a reader, stays interruptible.
+	 */
+	endsigs_mask(SIG_BLOCK, &old);
+	rc = out_open(&o, path, e);
+	if (rc == 0)
+		endsigs_arm(o.tmp);
+	endsigs_mask(SIG_SETMASK, &old);
+	if (rc < 0)
 		return -1;
-	if (fn(&o, what, e) < 0) {
+	rc = fn(&o, what, e);
+	if (sigarmed)
+		endsigs_mask(SIG_BLOCK, &old);
+	if (rc < 0)
 		out_close(&o, 0, NULL);
-		return -1;
+	else
+		rc = out_close(&o, 1, e);
+	if (sigarmed) {
+		sigarmed = 0;
+		endsigs_mask(SIG_SETMASK, &old);
 	}
-	return out_close(&o, 1, e);
+	return rc;
 }
 
 int

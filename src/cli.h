@@ -71,6 +71,15 @@ int cli_getopt(int argc, char *argv[], const char *optstring, const char *usage,
     struct cli_io *io);
 
 /*
+ * Standard input can be read once.  args[0..n) are the file arguments of
+ * the tool's option -opt, "-" naming standard input; io->in is FILE (NULL
+ * or "-": standard input).  When two of them name standard input: a usage
+ * error (exit 2) that says which.  O(n).
+ */
+void cli_stdin_once(const char *usage, const struct cli_io *io, int opt,
+    const char *const *args, int n);
+
+/*
  * Option arguments, read with the format's number syntax.  Each returns 0,
  * or -1 when s is not of the form (the caller calls cli_badarg); on -1 the
  * outputs may have been written.
@@ -78,16 +87,21 @@ int cli_getopt(int argc, char *argv[], const char *optstring, const char *usage,
 int cli_double(const char *s, double *x);
 /* Exactly n numbers separated by commas: "1,2,3". */
 int cli_doubles(const char *s, int n, double *x);
-/* A decimal whole number from min to max (strtol(3)'s syntax). */
+/*
+ * A whole number from min to max in the syntax of dm(5)'s integers
+ * (num_parse_uint: decimal digits, no sign, no space).
+ */
 int cli_int(const char *s, long min, long max, long *v);
 /* Exactly n of them separated by sep: "3,4" (sep ','), "640x480" ('x'). */
 int cli_ints(const char *s, int sep, int n, long min, long max, long *v);
 
 /*
  * Write through fn what it is given to path (NULL or "-": standard output,
- * else replaced atomically): 0, or -1 with e filled when fn fails (it
- * returns -1 with e filled) or the output cannot be written; then nothing
- * reaches path.
+ * else as out_open says: a regular file replaced atomically, a FIFO or a
+ * device written in place once fn is done): 0, or -1 with e filled when
+ * fn fails (it returns -1 with e filled) or the output cannot be written;
+ * then nothing reaches path.  SIGHUP, SIGINT or SIGTERM during the run
+ * remove the temporary file before the signal ends the process.
  */
 typedef int cli_writer(struct dm_out *o, const void *what, struct dm_err *e);
 int cli_write(const char *path, cli_writer *fn, const void *what, struct dm_err *e);

@@ -109,3 +109,56 @@ bad() {
 	bad dmfit m arc "chord, centripetal or uniform"
 	bad dmfit l -1 "a number >= 0"
 }
+
+# twice TOOL ARGS...: TOOL ARGS < data/circle.dm names standard input twice:
+# exit 2, the problem on the first line, then the usage.
+twice() {
+	local t=$1
+	shift
+	run_failing 2 "$BIN/$t" "$@" < "$BATS_TEST_DIRNAME/../data/circle.dm" || return 1
+	[[ "${stderr_lines[0]}" == "$t: "*"standard input"* ]] &&
+	    [[ "${stderr_lines[1]}" == "usage: $t "* ]] ||
+	    { echo "$t $*: $stderr"; return 1; }
+}
+
+@test "usage: standard input named by two operands is a usage error" {
+	twice dmeval -f -
+	twice dmeval -f - -
+	twice dmsolve -c -
+	twice dmsolve -c - -
+	twice dmsolve -c "$BATS_TEST_DIRNAME/bad/loose-only.dm" -c - -
+	twice dmsolve -c - -c - "$BATS_TEST_DIRNAME/bad/point-at-end.dm"
+	# once is fine: the option's file from standard input, FILE named
+	local d=$BATS_TEST_DIRNAME
+	run --separate-stderr "$BIN/dmeval" -f - "$d/../data/circle.dm" <<< "0.5"
+	[ "$status" -eq 0 ] && [ "${#lines[@]}" -eq 1 ]
+	run --separate-stderr "$BIN/dmsolve" -x -c - "$d/bad/point-at-end.dm" < "$d/bad/loose-only.dm"
+	[ "$status" -eq 0 ] && [[ "$output" == "dm 1"*"curve"* ]]
+}
+
+@test "usage: -h into a full disk (/dev/full) is exit 1 and the write error" {
+	[ -w /dev/full ] || skip "no /dev/full"
+	for t in $TOOLS; do
+		run --separate-stderr sh -c 'exec "$1" -h > /dev/full' sh "$BIN/$t"
+		[ "$status" -eq 1 ] && [ "$stderr" = "$t: <stdout>: write error: No space left on device" ] ||
+		    { echo "$t -h > /dev/full: status $status, stderr '$stderr'"; false; }
+	done
+}
+
+@test "usage: whole-number option arguments are unsigned digits, as in dm(5)" {
+	# dm(5) refuses "degree +3" and " 3": so do the options
+	bad dmeval n " 5" "N or NU,NV, whole numbers from 1 to 1000000000"
+	bad dmeval n +5 "N or NU,NV, whole numbers from 1 to 1000000000"
+	bad dmeval n 5,+5 "N or NU,NV, whole numbers from 1 to 1000000000"
+	bad dmeval d +1 "an order from 0 to 24"
+	bad dmdxf n " 5" "N or NU,NV, whole numbers from 1 to 1000000"
+	bad dmsvg s +640x480 "WIDTHxHEIGHT, each from 1 to 20000"
+	bad dmsvg s "640x 480" "WIDTHxHEIGHT, each from 1 to 20000"
+	bad dmfit p +3 "a degree from 1 to 24"
+	bad dmknot p " 3" "a degree from 1 to 24"
+	bad dmloft q +3 "a degree from 1 to 24"
+	bad ibltodm p +3 "a degree from 1 to 24"
+	# leading zeros are digits, in dm(5) as here
+	run --separate-stderr "$BIN/dmeval" -n 05 "$BATS_TEST_DIRNAME/../data/circle.dm"
+	[ "$status" -eq 0 ] && [ "${#lines[@]}" -eq 5 ]
+}
