@@ -10,5 +10,9 @@
 #define DM_MAXLINE	4096		/* longest input line, in bytes, LF included */
 #define DM_MAXCP	50000000L	/* most control points of a curve (and a surface net) */
 #define DM_MAXNAME	200		/* longest object name, in bytes */
+/* An OBJ mesh read whole (io/obj.h, dmwarp(1)): */
+#define DM_MAXOBJV	2000000L	/* most v, vt or vn lines of each kind */
+#define DM_MAXOBJC	12000000L	/* most face corners, all faces together */
+#define DM_MAXOBJB	(256L << 20)	/* longest mesh, in bytes */
 
 #endif
