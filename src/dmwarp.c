@@ -20,8 +20,8 @@
 #define MAXFRAMES 100000L	/* most frames from one pose to the next */
 
 static const char usage[] =
-    "dmwarp [-v] [-M MEMBERSHIP] [-n FRAMES] [-o OUT|PATTERN] [-R RADIUS] REST.dm\n"
-    "       POSE.dm [POSE.dm ...]";
+    "dmwarp [-n FRAMES] [-R RADIUS] [-M MEMBERSHIP] [-v] [-o OUT|PATTERN]\n"
+    "              REST.dm POSE.dm [POSE.dm ...]";
 
 struct opts {
 	const char *memb, *out;

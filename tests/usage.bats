@@ -50,6 +50,15 @@ need_mandoc() {
 	need_mandoc
 	for t in $TOOLS; do
 		want=$(synopsis "$t")
+		# dmwarp takes several files: "a b" would be a rig and a pose
+		if [ "$t" = dmwarp ]; then
+			run_failing 2 "$BIN/$t" -Z
+			[ "${stderr#*$'\n'}" = "$want" ] || { printf '%s -Z:\n%s\n' "$t" "$stderr"; false; }
+			run_failing 2 "$BIN/$t" a
+			[ "${stderr_lines[0]}" = "dmwarp: a rest file and at least one pose" ]
+			[ "${stderr#*$'\n'}" = "$want" ]
+			continue
+		fi
 		for args in "-Z" "a b"; do
 			# shellcheck disable=SC2086
 			run_failing 2 "$BIN/$t" $args
