@@ -139,6 +139,10 @@ face: all
 face-reduce: all
 	@sh data/face/reduce.sh
 
+# The face's expressions by its curves (dmwarp): OBJ meshes and frames, into out/.
+face-anim: all
+	@sh data/face/anim.sh
+
 # Tests against real third-party readers (ezdxf, rsvg-convert).
 interop: all
 	@sh tests/interop/run
@@ -150,7 +154,7 @@ figures: all
 clean:
 	rm -rf build build-* bin out
 
-.PHONY: numtab all check check-full layers print-toolcpp install uninstall dist distcheck lint bench demo face face-reduce interop figures clean
+.PHONY: numtab all check check-full layers print-toolcpp install uninstall dist distcheck lint bench demo face face-reduce face-anim interop figures clean
 .SECONDARY: $(LIBOBJ) $(CLIOBJ) $(patsubst src/%.c, $(B)/%.o, $(TOOLSRC))
 
 # Hardening.  make asan: the tools and unit tests built with

@@ -244,3 +244,12 @@ near() {
 	printf 'f 1 2 3\n' | run_failing 1 "$BIN/dmwarp" -o "$T/keep" "$T/rig.dm" "$T/rig.dm"
 	[ "$(cat "$T/keep")" = keep ]
 }
+
+@test "dmwarp: make face-anim: the expressions and the sequence, the happy mouth dmsolve's" {
+	BIN=$BIN sh "$BATS_TEST_DIRNAME/../data/face/anim.sh" "$T/out" 2> "$T/err"
+	[ "$(ls "$T/out/face-anim"/frame*.obj | wc -l)" -eq 24 ]
+	for p in happy angry sad; do
+		! cmp -s "$T/out/face-anim/face.obj" "$T/out/face-anim/face-$p.obj"
+	done
+	[ "$(grep -c 'largest displacement' "$T/err")" -eq 4 ]
+}
