@@ -143,13 +143,15 @@ read_memb(const char *path, long nv, int nunit, double **memb, struct dm_err *e)
 			    l.ntok, nunit);
 			break;
 		}
-		for (k = 0; k < nunit; k++) {
+		for (k = 0; k < nunit && rc == 1; k++) {
 			if (num_parse(l.tok[k], l.toklen[k], &x) != NUM_OK || !(x >= 0 && x <= 1))
-				return lines_close(&l), fclose(f),
-				    dm_errf(e, path, l.lineno, "membership %d is not a number from 0 to 1",
-				    k + 1);
-			(*memb)[i * nunit + k] = x;
+				rc = dm_errf(e, path, l.lineno,
+				    "membership %d is not a number from 0 to 1", k + 1);
+			else
+				(*memb)[i * nunit + k] = x;
 		}
+		if (rc < 0)
+			break;
 		i++;
 	}
 	if (rc == 0 && i < nv)
