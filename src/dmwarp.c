@@ -238,7 +238,8 @@ frame(struct run *r, const struct opts *op, int j, double s, const char *path, l
 		r->cur[c] = &r->blend[c];
 	}
 	big = warp_apply(&r->bind, r->cur, r->mesh.v, r->v, r->vmoved);
-	memcpy(r->nrm, r->mesh.n, 3 * (size_t)r->mesh.nn * sizeof *r->nrm);
+	if (r->mesh.nn > 0)
+		memcpy(r->nrm, r->mesh.n, 3 * (size_t)r->mesh.nn * sizeof *r->nrm);
 	obj_normals(&r->mesh, r->v, r->vmoved, r->nrm, r->nmoved);
 	fr.m = &r->mesh;
 	fr.v = r->v;
