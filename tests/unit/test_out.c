@@ -8,8 +8,9 @@
  *  - buffering: a short output is one write at out_close, nothing before;
  *  - -o FILE: until out_close(1) the name does not exist (or keeps its
  *    old bytes) and one temporary file sits beside it; commit renames it
- *    into place with mode 0666 & ~umask; abort removes it, the old file
- *    intact, nothing else left in the directory;
+ *    into place with mode 0666 & ~umask, or the mode of the file it
+ *    replaces; abort removes it, the old file intact, nothing else left
+ *    in the directory;
  *  - a number that is not finite: refused, nothing after it written, the
  *    run fails as numeric at out_close, the old file intact;
  *  - the dry run: nothing written anywhere, only non-finite numbers noted;
@@ -162,7 +163,16 @@ test_text(void)
 	out_str(&o, "second\n");
 	ok(holds_n(path, want, sizeof want - 1), "until out_close the old bytes stay");
 	ok(out_close(&o, 1, &e) == 0 && holds(path, "second\n"), "commit replaces them");
-	ok(stat(path, &st) == 0 && (st.st_mode & 0777) == 0600, "with umask 077 the file is 0600");
+	memset(&st, 0, sizeof st);
+	rc = stat(path, &st);
+	ok(rc == 0 && (st.st_mode & 0777) == 0644,
+	    "a replaced file keeps its mode 0644 under umask 077 (%o)", (unsigned)(st.st_mode & 0777));
+	unlink(path);
+	ok(out_open(&o, path, &e) == 0 && out_close(&o, 1, &e) == 0, "a new file under umask 077");
+	memset(&st, 0, sizeof st);
+	rc = stat(path, &st);
+	ok(rc == 0 && (st.st_mode & 0777) == 0600,
+	    "with umask 077 the new file is 0600 (%o)", (unsigned)(st.st_mode & 0777));
 	umask(old);
 	unlink(path);
 }
