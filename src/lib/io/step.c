@@ -596,7 +596,7 @@ struct pt {
 enum { KF_KEEP = 1, KF_SILENT = 2, KF_ROOT = 4, KF_BOUND = 8 };
 
 enum {
-	K_POINT, K_BSC, K_BSCWK, K_RBSC, K_BSS, K_BSSWK, K_RBSS, K_RITEM, K_NKNOWN_ = 64
+	K_POINT, K_BSC, K_BSCWK, K_RBSC, K_BSS, K_BSSWK, K_RBSS, K_RITEM
 };
 
 static const struct {
@@ -911,6 +911,7 @@ static int
 intern(struct reader *r, const char *s)
 {
 	size_t h, i, *t;
+	unsigned char *f;
 	int k;
 
 	if (r->kwhcap == 0 || 2 * (r->nkw + 1) > r->kwhcap) {
@@ -933,10 +934,15 @@ intern(struct reader *r, const char *s)
 	if (r->nkw == MAXKWS)
 		return dm_errc(r->e, DM_ELIMIT, r->name, r->tline,
 		    "more than %d entity types", MAXKWS);
-	if (mem_reserve((void **)&r->kws, &r->kwcap, r->nkw, sizeof *r->kws) < 0 ||
-	    (r->kwflags = realloc(r->kwflags, r->kwcap)) == NULL ||
-	    (r->kwchild = realloc(r->kwchild, r->kwcap)) == NULL ||
-	    (r->kws[r->nkw] = strdup(s)) == NULL)
+	if (mem_reserve((void **)&r->kws, &r->kwcap, r->nkw, sizeof *r->kws) < 0)
+		return nomem(r);
+	/* the flags as long as the names: grown with them, kept on failure */
+	if ((f = realloc(r->kwflags, r->kwcap)) != NULL)
+		r->kwflags = f;
+	if (f == NULL || (f = realloc(r->kwchild, r->kwcap)) == NULL)
+		return nomem(r);
+	r->kwchild = f;
+	if ((r->kws[r->nkw] = strdup(s)) == NULL)
 		return nomem(r);
 	k = (int)r->nkw++;
 	r->kwhash[h] = (size_t)k + 1;

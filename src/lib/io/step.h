@@ -57,10 +57,11 @@ typedef void step_warn_fn(void *ctx, const char *file, long line, const char *ms
  * curves and surfaces (simple or complex instances, rational or not) that
  * the file's shape representations hold, through geometric sets, shell
  * based surface models, shells, faces (their surface, untrimmed),
- * manifold solids and trimmed curves (their basis, whole), and those that
- * no instance refers to; in the order of the file, named after their
- * name.  The curves and surfaces that only bound faces (edges, pcurves)
- * are parts of those faces, not read.  Every other instance the
+ * manifold solids and trimmed curves (their basis, whole), and every
+ * other one except those a face's edges are made of (what an EDGE_CURVE,
+ * SURFACE_CURVE, SEAM_CURVE, PCURVE or DEFINITIONAL_REPRESENTATION refers
+ * to: parts of the face); in the order of the file, named after their
+ * name.  Every other instance the
  * representations hold, and every one no instance refers to, is skipped
  * with one call of warn naming its type, id and line, except the
  * product, context and placement structure that carries no geometry.
@@ -69,7 +70,7 @@ typedef void step_warn_fn(void *ctx, const char *file, long line, const char *ms
  * to an instance the file lacks, a cycle of references among what is
  * read, a control point that is not a CARTESIAN_POINT, multiplicities
  * whose sum is not the knots' count, knots that break dm(5)'s rules,
- * weights <= 0.  Memory: about 60 bytes an instance, 32 a point, 16 a
+ * weights <= 0.  Memory: about 60 bytes an instance, 32 a point, 24 a
  * parameter of the B-splines and the structure read (those of the
  * instances skipped are scanned, not kept).  O(size) time.
  */
