@@ -1,10 +1,16 @@
 /*
- * dmsvg - draw curves, surfaces and constraints as an SVG picture.
+ * dmsvg - draw curves, surfaces and constraints as an SVG picture, or an
+ * OBJ mesh, its faces shaded or its edges, hidden faces removed.
  */
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
 #include <unistd.h>
 
 #include "cli.h"
 #include "format.h"
+#include "lines.h"
+#include "obj.h"
 #include "svg.h"
 
 static const char usage[] =
@@ -17,12 +23,16 @@ struct opts {
 	double box[4];		/* -b, when boxed */
 	int boxed;
 	int layers;		/* -l */
+	int layers_given;
 	struct cli_io io;
 };
 
-/* What is drawn: the document, seen through the view. */
+/* What is drawn: the document or the mesh, seen through the view. */
 struct picture {
 	struct dm_doc doc;
+	int is_mesh;
+	struct obj_mesh mesh;
+	struct svg_mesh faces;
 	struct svg_view view;
 	int layers;
 };
@@ -45,7 +55,8 @@ parse(int argc, char *argv[], struct opts *op)
 			if (svg_layers(optarg, &op->layers) < 0)
 				cli_badarg(usage, ch, optarg, "a list of surface, "
 				    "polygon, curve, knots, points, constraints, "
-				    "legend, all");
+				    "legend, faces, edges, all");
+			op->layers_given = 1;
 			break;
 		case 's':
 			if (cli_ints(optarg, 'x', 2, 1, SVG_MAXSIZE, op->size) < 0)
@@ -60,9 +71,38 @@ parse(int argc, char *argv[], struct opts *op)
 	}
 }
 
+/*
+ * The input, a dm(5) stream or an OBJ mesh, told apart by its first
+ * keyword (obj_sniff), the bytes read to see it handed to the reader.
+ */
+static int
+load(const char *path, struct picture *pic, struct dm_err *e)
+{
+	static char head[LINES_MAXHEAD];
+	const char *name = "<stdin>";
+	FILE *f = stdin;
+	size_t len;
+	int r;
+
+	if (path != NULL && strcmp(path, "-") != 0) {
+		name = path;
+		if ((f = fopen(path, "r")) == NULL)
+			return dm_errc(e, DM_ESYSTEM, path, 0, "cannot open: %s",
+			    strerror(errno));
+	}
+	pic->is_mesh = obj_sniff(f, head, sizeof head, &len);
+	if (pic->is_mesh)
+		r = obj_read_head(f, name, head, len, &pic->mesh, e);
+	else
+		r = dm_read_head(f, name, head, len, &pic->doc, e);
+	if (f != stdin)
+		fclose(f);
+	return r;
+}
+
 /* The view of -v and -s, windowed by -b or fitted to what is drawn. */
-static void
-frame(struct picture *pic, const struct opts *op)
+static int
+frame(struct picture *pic, const struct opts *op, struct dm_err *e)
 {
 	const double *b = op->box;
 
@@ -70,9 +110,17 @@ frame(struct picture *pic, const struct opts *op)
 	    (int)op->size[1]);
 	if (op->boxed)
 		svg_view_window(&pic->view, b[0], b[1], b[2], b[3]);
-	else
-		svg_fit(&pic->view, &pic->doc, op->layers);
 	pic->layers = op->layers;
+	if (pic->is_mesh) {
+		/* a mesh has only its faces and edges to draw */
+		if (!op->layers_given)
+			pic->layers = SVG_FACES;
+		if (svg_mesh_init(&pic->faces, &pic->mesh, &pic->view, e) < 0)
+			return -1;
+		svg_mesh_fit(&pic->view, &pic->faces);
+	} else
+		svg_fit(&pic->view, &pic->doc, op->layers);
+	return 0;
 }
 
 static int
@@ -81,25 +129,29 @@ draw(struct dm_out *o, const void *what, struct dm_err *e)
 	const struct picture *pic = what;
 
 	(void)e;
-	svg_write(o, &pic->doc, &pic->view, pic->layers);
+	if (pic->is_mesh)
+		svg_mesh_write(o, &pic->faces, &pic->view, pic->layers);
+	else
+		svg_write(o, &pic->doc, &pic->view, pic->layers);
 	return 0;
 }
 
 int
 main(int argc, char *argv[])
 {
-	struct opts op = {{0, 90}, {640, 480}, {0, 0, 0, 0}, 0, SVG_DEFAULT_LAYERS,
+	struct opts op = {{0, 90}, {640, 480}, {0, 0, 0, 0}, 0, SVG_DEFAULT_LAYERS, 0,
 	    {NULL, NULL}};
 	struct picture pic;
 	struct dm_err e;
 
 	cli_init("dmsvg");
+	memset(&pic, 0, sizeof pic);
 	parse(argc, argv, &op);
-	if (dm_read_path(op.io.in, &pic.doc, &e) < 0)
+	if (load(op.io.in, &pic, &e) < 0 || frame(&pic, &op, &e) < 0 ||
+	    cli_write(op.io.out, draw, &pic, &e) < 0)
 		cli_fail(&e);
-	frame(&pic, &op);
-	if (cli_write(op.io.out, draw, &pic, &e) < 0)
-		cli_fail(&e);
+	svg_mesh_free(&pic.faces);
+	obj_free(&pic.mesh);
 	dm_doc_free(&pic.doc);
 	return 0;
 }

@@ -329,3 +329,144 @@ assert all(-200 <= x <= 400 and -200 <= y <= 400 for x, y in pts), pts
 	[ "$status" -eq 0 ]
 	[[ "$output" == usage:* ]]
 }
+
+# ---- OBJ meshes ----
+
+# the polygons of a picture, one a line: "POINTS FILL" (FILL - for none)
+polygons() {
+	awk -F'"' '/^<polygon/ { print $2, ($3 == " fill=" ? $4 : "-") }' "$1"
+}
+
+@test "dmsvg: an OBJ triangle facing the eye is drawn where the transform puts it" {
+	printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > "$T/t.obj"
+	"$BIN/dmsvg" "$T/t.obj" > "$T/t.svg"
+	$CHECK xml "$T/t.svg"
+	grep -q 'id="layer-faces"' "$T/t.svg"
+	# the window [0,1]^2 with the margin 24 of 640x480: s = 432,
+	# px = 320 + 432 (X - 0.5), py = 240 - 432 (Y - 0.5)
+	[ "$(grep -c '^<polygon' "$T/t.svg")" -eq 1 ]
+	grep -q '^<polygon points="104,456 536,456 104,24" ' "$T/t.svg"
+	# from standard input too, found by its content: the same bytes
+	"$BIN/dmsvg" < "$T/t.obj" | cmp - "$T/t.svg"
+}
+
+@test "dmsvg: the same triangle reversed faces away and is culled" {
+	printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 3 2\n' > "$T/r.obj"
+	"$BIN/dmsvg" "$T/r.obj" > "$T/r.svg"
+	$CHECK xml "$T/r.svg"
+	! grep -q '<polygon' "$T/r.svg"
+	# seen from below (elevation -90) it faces the eye
+	"$BIN/dmsvg" -v 0,-90 "$T/r.obj" > "$T/r.svg"
+	[ "$(grep -c '^<polygon' "$T/r.svg")" -eq 1 ]
+}
+
+# the unit cube, its six faces counter-clockwise seen from outside
+cube() {
+	printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n'
+	printf 'g bottom\nf 1 4 3 2\ng top\nf 5 6 7 8\ng front\nf 1 2 6 5\n'
+	printf 'g back\nf 3 4 8 7\ng left\nf 1 5 8 4\ng right\nf 2 3 7 6\n'
+}
+
+@test "dmsvg: a cube from an axis view shows the one face towards the eye, from others three" {
+	cube > "$T/c.obj"
+	# from above (0,90: d = +z) the top alone; the sides are seen edge on
+	"$BIN/dmsvg" -s 100x100 -b 0,0,1,1 "$T/c.obj" > "$T/c.svg"
+	[ "$(grep -c '^<polygon' "$T/c.svg")" -eq 1 ]
+	grep -q '^<polygon points="0,100 100,100 100,0 0,0" ' "$T/c.svg"
+	# from the front (0,0: d = -y, x right, z up) the front face y = 0
+	"$BIN/dmsvg" -v 0,0 -s 100x100 -b 0,0,1,1 "$T/c.obj" > "$T/c.svg"
+	[ "$(grep -c '^<polygon' "$T/c.svg")" -eq 1 ]
+	grep -q '^<polygon points="0,100 100,100 100,0 0,0" ' "$T/c.svg"
+	# from below (0,-90: d = -z, x right, y down) the bottom
+	"$BIN/dmsvg" -v 0,-90 -s 100x100 -b 0,-1,1,0 "$T/c.obj" > "$T/c.svg"
+	[ "$(grep -c '^<polygon' "$T/c.svg")" -eq 1 ]
+	grep -q '^<polygon points="0,0 0,100 100,100 100,0" ' "$T/c.svg"
+	# from 30,40 (d = (.38, -.66, .64)): right, front and top; three shades
+	"$BIN/dmsvg" -v 30,40 "$T/c.obj" > "$T/c.svg"
+	[ "$(grep -c '^<polygon' "$T/c.svg")" -eq 3 ]
+	[ "$(polygons "$T/c.svg" | awk '{ print $NF }' | sort -u | wc -l)" -eq 3 ]
+}
+
+@test "dmsvg: shades: a face whose normal is the light is the brightest, 242; one facing the eye 221" {
+	# at 0,90 the light is (-0.3, 0.4, 1)/|..|; (1,0,.3) x (0,1,-.4) is that:
+	# round(255 (0.15 + 0.8)) = 242 = f2; facing d: n.L = 1/sqrt(1.25),
+	# round(255 (0.15 + 0.8 / sqrt(1.25))) = round(220.71) = 221 = dd
+	printf 'v 0 0 0\nv 1 0 0.3\nv 0 1 -0.4\nf 1 2 3\n' > "$T/l.obj"
+	"$BIN/dmsvg" "$T/l.obj" > "$T/l.svg"
+	polygons "$T/l.svg" | grep -q ' #f2f2f2$'
+	printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > "$T/d.obj"
+	"$BIN/dmsvg" "$T/d.obj" > "$T/d.svg"
+	polygons "$T/d.svg" | grep -q ' #dddddd$'
+	# a fan of faces tilted every way: none brighter than the light's own
+	awk 'BEGIN { n = 1; print "v 0 0 0"
+	    for (i = 0; i < 24; i++) for (j = 1; j <= 4; j++) {
+		a = 6.283185307179586 * i / 24; b = 0.35 * j
+		printf "v %.6f %.6f %.6f\n", cos(a), sin(a), -b * cos(a) + 0.1 * j * sin(a)
+		printf "v %.6f %.6f %.6f\n", cos(a + 0.2), sin(a + 0.2), -b * cos(a + 0.2) + 0.1 * j * sin(a + 0.2)
+		printf "f 1 %d %d\n", n + 1, n + 2; n += 2 } }' > "$T/fan.obj"
+	"$BIN/dmsvg" "$T/fan.obj" > "$T/fan.svg"
+	max=$(polygons "$T/fan.svg" | awk '{ print $NF }' | sort | tail -n 1)
+	[ "$max" \< "#f2f2f3" ]
+	{ cat "$T/fan.obj"; printf 'v 0 0 0\nv 1 0 0.3\nv 0 1 -0.4\nf -3 -2 -1\n'; } > "$T/fan2.obj"
+	"$BIN/dmsvg" "$T/fan2.obj" > "$T/fan2.svg"
+	[ "$(polygons "$T/fan2.svg" | awk '{ print $NF }' | sort | tail -n 1)" = "#f2f2f2" ]
+}
+
+@test "dmsvg: painter's order: the far face first; of equal depth, the first in the file" {
+	# the near triangle (z = 1) first in the file, the far one (z = 0) second
+	printf 'v 0 0 1\nv 1 0 1\nv 0 1 1\nv 0 0 0\nv 2 0 0\nv 0 2 0\nf 1 2 3\nf 4 5 6\n' > "$T/o.obj"
+	"$BIN/dmsvg" -s 200x200 -b 0,0,2,2 "$T/o.obj" > "$T/o.svg"
+	polygons "$T/o.svg" > "$T/o.txt"
+	[ "$(sed -n 1p "$T/o.txt" | cut -d' ' -f1-3)" = "0,200 200,200 0,0" ]
+	[ "$(sed -n 2p "$T/o.txt" | cut -d' ' -f1-3)" = "0,200 100,200 0,100" ]
+	# seen from below the order turns round
+	"$BIN/dmsvg" -v 0,-90 -s 200x200 -b 0,-2,2,0 "$T/o.obj" > "$T/o.svg"
+	! grep -q '<polygon' "$T/o.svg"
+	sed 's/^f \(.\) \(.\) \(.\)$/f \1 \3 \2/' "$T/o.obj" > "$T/u.obj"
+	"$BIN/dmsvg" -v 0,-90 -s 200x200 -b 0,-2,2,0 "$T/u.obj" > "$T/u.svg"
+	[ "$(polygons "$T/u.svg" | sed -n 1p | cut -d' ' -f1-3)" = "0,0 0,100 100,0" ]
+	# two at one depth: the file's order, both ways round
+	printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 0\nv 2 0 0\nv 0 2 0\nf 1 2 3\nf 4 5 6\n' > "$T/e.obj"
+	"$BIN/dmsvg" -s 200x200 -b 0,0,2,2 "$T/e.obj" > "$T/e.svg"
+	[ "$(polygons "$T/e.svg" | sed -n 1p | cut -d' ' -f1-3)" = "0,200 100,200 0,100" ]
+	printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 0\nv 2 0 0\nv 0 2 0\nf 4 5 6\nf 1 2 3\n' > "$T/e.obj"
+	"$BIN/dmsvg" -s 200x200 -b 0,0,2,2 "$T/e.obj" > "$T/e.svg"
+	[ "$(polygons "$T/e.svg" | sed -n 1p | cut -d' ' -f1-3)" = "0,200 200,200 0,0" ]
+}
+
+@test "dmsvg: OBJ layers: faces shaded, edges over them, edges alone white-filled; the same bytes" {
+	cube > "$T/c.obj"
+	"$BIN/dmsvg" -v 30,40 -l edges "$T/c.obj" > "$T/e.svg"
+	grep -q '^<g id="layer-edges" fill="#ffffff" stroke="#202020"' "$T/e.svg"
+	[ "$(polygons "$T/e.svg" | grep -c ' -$')" -eq 3 ]
+	"$BIN/dmsvg" -v 30,40 -l faces,edges "$T/c.obj" > "$T/fe.svg"
+	grep -q '^<g id="layer-faces" stroke="#202020"' "$T/fe.svg"
+	! grep -q '<polygon[^>]*stroke=' "$T/fe.svg"
+	"$BIN/dmsvg" -v 30,40 -l all "$T/c.obj" | cmp - "$T/fe.svg"
+	"$BIN/dmsvg" -v 30,40 "$T/c.obj" > "$T/f.svg"
+	[ "$(grep -c '<polygon[^>]*fill="\(#[0-9a-f]*\)" stroke="\1"' "$T/f.svg")" -eq 3 ]
+	# dm layers draw nothing of a mesh; the mesh layers nothing of a stream
+	"$BIN/dmsvg" -l curve "$T/c.obj" > "$T/n.svg"
+	! grep -q '<polygon' "$T/n.svg"
+	"$BIN/dmsvg" -l all "$T/helix.dm" > "$T/h.svg"
+	! grep -q 'layer-faces\|layer-edges\|<polygon' "$T/h.svg"
+	# comments and blank lines before the first v; the same bytes twice
+	{ printf '# a cube\n\n   # indented\n'; cube; } > "$T/cc.obj"
+	"$BIN/dmsvg" -v 30,40 "$T/cc.obj" | cmp - "$T/f.svg"
+	# a dm stream with comments first is still a dm stream
+	{ printf '# v 1 2 3\n\n'; cat "$T/helix.dm"; } | "$BIN/dmsvg" -l all | cmp - "$T/h.svg"
+}
+
+@test "dmsvg: bad OBJ input: exit 1, one diagnostic with file:line, nothing on stdout" {
+	printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n' > "$T/b1.obj"
+	expect_bad_input "dmsvg: $T/b1.obj:4: " "does not exist" "$BIN/dmsvg" "$T/b1.obj"
+	printf '# bad\nv 0 0 0\nv 1 0\n' > "$T/b2.obj"
+	expect_bad_input "dmsvg: $T/b2.obj:3: " "needs 3" "$BIN/dmsvg" "$T/b2.obj"
+	printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n' > "$T/b3.obj"
+	expect_bad_input "dmsvg: <stdin>:4: " "needs 3" sh -c "\"$BIN/dmsvg\" -o \"$T/out.svg\" < \"$T/b3.obj\""
+	[ ! -e "$T/out.svg" ]
+	printf 'v 0 0 0\nv 1 0 x\n' > "$T/b4.obj"
+	expect_bad_input "dmsvg: $T/b4.obj:2: " "not a number" "$BIN/dmsvg" "$T/b4.obj"
+	printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n' > "$T/b5.obj"
+	expect_bad_input "dmsvg: $T/b5.obj:4: " "bad vertex index" "$BIN/dmsvg" "$T/b5.obj"
+}

@@ -685,6 +685,13 @@ parse_line(struct parser *ps)
 int
 dm_read(FILE *f, const char *name, struct dm_doc *doc, struct dm_err *e)
 {
+	return dm_read_head(f, name, NULL, 0, doc, e);
+}
+
+int
+dm_read_head(FILE *f, const char *name, const char *head, size_t len,
+    struct dm_doc *doc, struct dm_err *e)
+{
 	struct parser *ps;
 	int r = 0;
 
@@ -695,7 +702,7 @@ dm_read(FILE *f, const char *name, struct dm_doc *doc, struct dm_err *e)
 	ps->doc = doc;
 	ps->e = e;
 	block_reset(ps);
-	if (lines_open(&ps->in, f, name, e) < 0) {
+	if (lines_open_head(&ps->in, f, name, head, len, e) < 0) {
 		free(ps);
 		return -1;
 	}

@@ -19,6 +19,9 @@
  * first error; doc is then empty.
  */
 int dm_read(FILE *f, const char *name, struct dm_doc *doc, struct dm_err *e);
+/* The same, the first len bytes of f already read into head (lines_open_head). */
+int dm_read_head(FILE *f, const char *name, const char *head, size_t len,
+    struct dm_doc *doc, struct dm_err *e);
 /* Open path ("-" or NULL: standard input) and read it. */
 int dm_read_path(const char *path, struct dm_doc *doc, struct dm_err *e);
 

@@ -24,6 +24,22 @@ lines_open(struct lines *l, FILE *f, const char *name, struct dm_err *e)
 	return 0;
 }
 
+int
+lines_open_head(struct lines *l, FILE *f, const char *name, const char *head,
+    size_t len, struct dm_err *e)
+{
+	/* LINES_MAXHEAD leaves fill() room for a whole line beyond it */
+	if (len > LINES_MAXHEAD)
+		return dm_errc(e, DM_ELIMIT, name, 0, "a head of more than %d bytes",
+		    LINES_MAXHEAD);
+	if (lines_open(l, f, name, e) < 0)
+		return -1;
+	if (len > 0)
+		memcpy(l->buf, head, len);
+	l->end = len;
+	return 0;
+}
+
 void
 lines_close(struct lines *l)
 {

@@ -32,6 +32,15 @@ struct lines {
 };
 
 int lines_open(struct lines *l, FILE *f, const char *name, struct dm_err *e);
+/*
+ * The same for a stream whose first len bytes (at most LINES_MAXHEAD) were
+ * already read from f, into head, by a reader that looked at them first
+ * (dmsvg telling an OBJ mesh from a dm(5) stream): they are read as if
+ * still in f.  O(len).
+ */
+#define LINES_MAXHEAD (1 << 16)
+int lines_open_head(struct lines *l, FILE *f, const char *name, const char *head,
+    size_t len, struct dm_err *e);
 void lines_close(struct lines *l);
 
 /*

@@ -44,10 +44,17 @@ token(const char *text, size_t *pos, size_t end, size_t *ts, size_t *te)
 }
 
 static int
-slurp(FILE *f, struct obj_mesh *m, struct dm_err *e)
+slurp(FILE *f, struct obj_mesh *m, const char *head, size_t len, struct dm_err *e)
 {
 	size_t cap = 0, got;
 
+	if (len > 0) {
+		cap = len + 4 * OBJ_BLOCK;
+		if ((m->text = malloc(cap)) == NULL)
+			return dm_errc(e, DM_ENOMEM, m->file, 0, "out of memory");
+		memcpy(m->text, head, len);
+		m->len = len;
+	}
 	for (;;) {
 		if (m->len + OBJ_BLOCK > cap) {
 			size_t want = cap ? 2 * cap : 4 * OBJ_BLOCK;
@@ -229,8 +236,56 @@ parse_line(struct objread *r, size_t at, size_t end)
 	return 0;
 }
 
+/* The keywords that start an OBJ file and no dm(5) stream. */
+static const char *const obj_keywords[] = {
+	"v", "vt", "vn", "vp", "f", "l", "p", "o", "g", "s", "mtllib", "usemtl"
+};
+
+int
+obj_sniff(FILE *f, char *head, size_t cap, size_t *len)
+{
+	char kw[8];
+	size_t n = 0, k = 0, i;
+	int c, comment = 0;
+
+	/* blanks, comment lines and empty lines, then the first token */
+	while (n < cap && (c = getc(f)) != EOF) {
+		head[n++] = (char)c;
+		if (comment) {
+			comment = c != '\n';
+			continue;
+		}
+		if (k == 0 && (c == ' ' || c == '\t' || c == '\r' || c == '\n'))
+			continue;
+		if (k == 0 && c == '#') {
+			comment = 1;
+			continue;
+		}
+		if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '#')
+			break;
+		if (k == sizeof kw - 1)
+			break;
+		kw[k++] = (char)c;
+	}
+	*len = n;
+	if (k == 0 || k == sizeof kw - 1)
+		return 0;
+	kw[k] = '\0';
+	for (i = 0; i < sizeof obj_keywords / sizeof obj_keywords[0]; i++)
+		if (strcmp(kw, obj_keywords[i]) == 0)
+			return 1;
+	return 0;
+}
+
 int
 obj_read(FILE *f, const char *name, struct obj_mesh *m, struct dm_err *e)
+{
+	return obj_read_head(f, name, NULL, 0, m, e);
+}
+
+int
+obj_read_head(FILE *f, const char *name, const char *head, size_t len,
+    struct obj_mesh *m, struct dm_err *e)
 {
 	struct objread r;
 	size_t at = 0, end;
@@ -241,7 +296,7 @@ obj_read(FILE *f, const char *name, struct obj_mesh *m, struct dm_err *e)
 	m->file = name;
 	r.m = m;
 	r.e = e;
-	if (slurp(f, m, e) < 0)
+	if (slurp(f, m, head, len, e) < 0)
 		goto fail;
 	while (at < m->len) {
 		r.line++;

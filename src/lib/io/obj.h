@@ -44,6 +44,20 @@ struct obj_mesh {
  * DM_MAXOBJC corners (class limit), memory or a read failing.  O(bytes).
  */
 int obj_read(FILE *f, const char *name, struct obj_mesh *m, struct dm_err *e);
+/* The same, the first len bytes of f already read into head (obj_sniff). */
+int obj_read_head(FILE *f, const char *name, const char *head, size_t len,
+    struct obj_mesh *m, struct dm_err *e);
+
+/*
+ * Whether f holds an OBJ mesh rather than a dm(5) stream: its bytes are
+ * read into head (at most cap) through the blanks, comment lines and
+ * empty lines before the first token, and that token; 1 when it is one
+ * of the keywords v, vt, vn, vp, f, l, p, o, g, s, mtllib, usemtl (none
+ * of which is dm(5)'s), else 0 (also at the end of f, on a read error,
+ * and when cap runs out first).  *len: the bytes read, to hand to
+ * obj_read_head or dm_read_head.  O(len).
+ */
+int obj_sniff(FILE *f, char *head, size_t cap, size_t *len);
 void obj_free(struct obj_mesh *m);
 
 /*

@@ -7,11 +7,13 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "curve.h"
 #include "dmlimits.h"
 #include "invert.h"
+#include "mem.h"
 #include "sample.h"
 #include "surface.h"
 #include "svg.h"
@@ -55,6 +57,8 @@ static const struct {
 	{ "points", SVG_POINTS },
 	{ "constraints", SVG_CONSTRAINTS },
 	{ "legend", SVG_LEGEND },
+	{ "faces", SVG_FACES },
+	{ "edges", SVG_EDGES },
 	{ "all", SVG_ALL_LAYERS }
 };
 
@@ -779,6 +783,26 @@ add_points(struct dm_extent *b, const struct svg_view *v, const double *P, long 
 	}
 }
 
+/* The window of the box of view coordinates, unless it is empty. */
+static void
+fit_box(struct svg_view *v, const struct dm_extent *box)
+{
+	if (box->n == 0)
+		return;		/* nothing drawn: the default window */
+	v->x0 = box->lo[0];
+	v->y0 = box->lo[1];
+	v->x1 = box->hi[0];
+	v->y1 = box->hi[1];
+	if (v->x1 - v->x0 == 0 && v->y1 - v->y0 == 0) {
+		/* a single point: a window of one unit around it */
+		v->x0 -= 0.5;
+		v->x1 += 0.5;
+		v->y0 -= 0.5;
+		v->y1 += 0.5;
+	}
+	set_scale(v);
+}
+
 void
 svg_fit(struct svg_view *v, const struct dm_doc *doc, int layers)
 {
@@ -802,20 +826,7 @@ svg_fit(struct svg_view *v, const struct dm_doc *doc, int layers)
 	    1e-4 * fmax(hull.hi[0] - hull.lo[0], hull.hi[1] - hull.lo[1]));
 	k.bb = &box;
 	trace(&k, doc, layers);
-	if (box.n == 0)
-		return;		/* nothing drawn: the default window */
-	v->x0 = box.lo[0];
-	v->y0 = box.lo[1];
-	v->x1 = box.hi[0];
-	v->y1 = box.hi[1];
-	if (v->x1 - v->x0 == 0 && v->y1 - v->y0 == 0) {
-		/* a single point: a window of one unit around it */
-		v->x0 -= 0.5;
-		v->x1 += 0.5;
-		v->y0 -= 0.5;
-		v->y1 += 0.5;
-	}
-	set_scale(v);
+	fit_box(v, &box);
 }
 
 /* ---- drawing ---- */
@@ -1320,15 +1331,10 @@ draw_legend(struct dm_out *o, const struct dm_doc *doc, const struct legend *lg)
 	out_str(o, "</g>\n");
 }
 
-void
-svg_write(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v,
-    int layers)
+/* The XML declaration, the svg element and the white background. */
+static void
+begin_svg(struct dm_out *o, const struct svg_view *v)
 {
-	struct legend lg;
-
-	legend_layout(doc, layers & SVG_CONSTRAINTS ? marks_seen(doc) : 0, &lg);
-	if ((layers & SVG_LEGEND) && lg.rows > 0)
-		legend_place(&lg, doc, v, layers);
 	out_str(o, "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n");
 	out_str(o, "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"");
 	out_long(o, v->width);
@@ -1341,6 +1347,18 @@ svg_write(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v,
 	out_str(o, "\">\n");
 	out_str(o, "<rect id=\"background\" x=\"0\" y=\"0\" width=\"100%\" "
 	    "height=\"100%\" fill=\"#ffffff\"/>\n");
+}
+
+void
+svg_write(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v,
+    int layers)
+{
+	struct legend lg;
+
+	legend_layout(doc, layers & SVG_CONSTRAINTS ? marks_seen(doc) : 0, &lg);
+	if ((layers & SVG_LEGEND) && lg.rows > 0)
+		legend_place(&lg, doc, v, layers);
+	begin_svg(o, v);
 	if (layers & SVG_SURFACE)
 		draw_surfaces(o, doc, v);
 	if (layers & SVG_POLYGON)
@@ -1355,5 +1373,202 @@ svg_write(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v,
 		draw_constraints(o, doc, v);
 	if ((layers & SVG_LEGEND) && lg.rows > 0)
 		draw_legend(o, doc, &lg);
+	out_str(o, "</svg>\n");
+}
+
+/* ---- an OBJ mesh ---- */
+
+#define SHADE_AMBIENT	0.15	/* the shade of a face lit edge-on */
+#define SHADE_DIFFUSE	0.8	/* and what a face lit head-on adds */
+#define EDGE_GREY	"#202020"
+
+/* A face drawn: its depth along d and its number, the sort's keys. */
+struct depth_key {
+	double depth;
+	long f;
+	unsigned char grey;
+};
+
+/* Far to near, and of equal depth the face first in the file first. */
+static int
+cmp_depth(const void *a, const void *b)
+{
+	const struct depth_key *x = a, *y = b;
+
+	if (x->depth != y->depth)
+		return x->depth < y->depth ? -1 : 1;
+	return (x->f > y->f) - (x->f < y->f);
+}
+
+static double
+dot3(const double a[3], const double b[3])
+{
+	return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/*
+ * Face f's key: 0 when it faces the eye, -1 when not (or when its
+ * normal or depth is not finite).  The vector area N by Newell's method,
+ * as obj_normals computes it.
+ */
+static int
+face_key(const struct obj_mesh *m, long f, const struct svg_view *v, const double L[3],
+    struct depth_key *key)
+{
+	double N[3] = { 0, 0, 0 }, depth = 0, len, lam;
+	const double *a, *b;
+	long c, c0 = m->fcorner[f], c1 = m->fcorner[f + 1];
+
+	for (c = c0; c < c1; c++) {
+		a = m->v + 3 * m->cv[c];
+		b = m->v + 3 * m->cv[c + 1 < c1 ? c + 1 : c0];
+		N[0] += (a[1] - b[1]) * (a[2] + b[2]);
+		N[1] += (a[2] - b[2]) * (a[0] + b[0]);
+		N[2] += (a[0] - b[0]) * (a[1] + b[1]);
+		depth += dot3(a, v->d);
+	}
+	depth /= (double)(c1 - c0);
+	len = sqrt(dot3(N, N));
+	if (!(dot3(N, v->d) > 0) || !isfinite(len) || !isfinite(depth))
+		return -1;
+	lam = fmax(0, dot3(N, L) / len);
+	key->depth = depth;
+	key->f = f;
+	key->grey = (unsigned char)lround(255 * (SHADE_AMBIENT + SHADE_DIFFUSE * fmin(lam, 1)));
+	return 0;
+}
+
+int
+svg_mesh_init(struct svg_mesh *sm, const struct obj_mesh *m, const struct svg_view *v,
+    struct dm_err *e)
+{
+	struct depth_key *key;
+	double L[3], len;
+	long f, n = 0;
+	int k;
+
+	memset(sm, 0, sizeof *sm);
+	sm->m = m;
+	for (k = 0; k < 3; k++)
+		L[k] = -0.3 * v->r[k] + 0.4 * v->u[k] + v->d[k];
+	len = sqrt(dot3(L, L));
+	for (k = 0; k < 3; k++)
+		L[k] /= len;
+	if ((key = mem_alloc((size_t)m->nf + 1, sizeof *key)) == NULL ||
+	    (sm->face = mem_alloc((size_t)m->nf + 1, sizeof *sm->face)) == NULL ||
+	    (sm->grey = mem_alloc((size_t)m->nf + 1, 1)) == NULL) {
+		free(key);
+		svg_mesh_free(sm);
+		return dm_errc(e, DM_ENOMEM, m->file, 0, "out of memory");
+	}
+	for (f = 0; f < m->nf; f++)
+		if (face_key(m, f, v, L, &key[n]) == 0)
+			n++;
+	qsort(key, (size_t)n, sizeof *key, cmp_depth);
+	for (f = 0; f < n; f++) {
+		sm->face[f] = key[f].f;
+		sm->grey[f] = key[f].grey;
+	}
+	sm->nvis = n;
+	free(key);
+	return 0;
+}
+
+void
+svg_mesh_free(struct svg_mesh *sm)
+{
+	free(sm->face);
+	free(sm->grey);
+	memset(sm, 0, sizeof *sm);
+}
+
+void
+svg_mesh_fit(struct svg_view *v, const struct svg_mesh *sm)
+{
+	struct dm_extent box = { { 0 }, { 0 }, 0 };
+	const struct obj_mesh *m = sm->m;
+	double xy[2];
+	long i, c;
+
+	if (v->windowed)
+		return;
+	for (i = 0; i < sm->nvis; i++)
+		for (c = m->fcorner[sm->face[i]]; c < m->fcorner[sm->face[i] + 1]; c++) {
+			svg_project(v, m->v + 3 * m->cv[c], xy);
+			extent_add(&box, 2, xy, 1, 2);
+		}
+	fit_box(v, &box);
+}
+
+static void
+put_grey(struct dm_out *o, const char *attr, int g)
+{
+	static const char hex[] = "0123456789abcdef";
+	int k;
+
+	out_char(o, ' ');
+	out_str(o, attr);
+	out_str(o, "=\"#");
+	for (k = 0; k < 3; k++) {
+		out_char(o, hex[g >> 4]);
+		out_char(o, hex[g & 15]);
+	}
+	out_char(o, '"');
+}
+
+/* Face f as a polygon element, unless it lies wholly outside the picture. */
+static void
+put_face(struct dm_out *o, const struct obj_mesh *m, long f, const struct svg_view *v,
+    int grey, int layers)
+{
+	struct dm_extent box = { { 0 }, { 0 }, 0 };
+	double px[2];
+	long c;
+
+	for (c = m->fcorner[f]; c < m->fcorner[f + 1]; c++) {
+		svg_pixel(v, m->v + 3 * m->cv[c], px);
+		extent_add(&box, 2, px, 1, 2);
+	}
+	if (box.hi[0] < 0 || box.lo[0] > v->width || box.hi[1] < 0 || box.lo[1] > v->height)
+		return;
+	out_str(o, "<polygon points=\"");
+	for (c = m->fcorner[f]; c < m->fcorner[f + 1]; c++) {
+		svg_pixel(v, m->v + 3 * m->cv[c], px);
+		if (c > m->fcorner[f])
+			out_char(o, ' ');
+		put_px(o, px[0]);
+		out_char(o, ',');
+		put_px(o, px[1]);
+	}
+	out_char(o, '"');
+	if (layers & SVG_FACES) {
+		put_grey(o, "fill", grey);
+		/* the stroke of its own shade covers the seams a renderer leaves */
+		if (!(layers & SVG_EDGES))
+			put_grey(o, "stroke", grey);
+	}
+	out_str(o, "/>\n");
+}
+
+void
+svg_mesh_write(struct dm_out *o, const struct svg_mesh *sm, const struct svg_view *v,
+    int layers)
+{
+	long i;
+
+	begin_svg(o, v);
+	if (layers & SVG_MESH_LAYERS) {
+		if ((layers & SVG_MESH_LAYERS) == SVG_FACES)
+			begin_group(o, "faces", "stroke-width=\"0.5\" stroke-linejoin=\"round\"");
+		else if (layers & SVG_FACES)
+			begin_group(o, "faces", "stroke=\"" EDGE_GREY "\" stroke-width=\"0.4\" "
+			    "stroke-linejoin=\"round\"");
+		else
+			begin_group(o, "edges", "fill=\"#ffffff\" stroke=\"" EDGE_GREY "\" "
+			    "stroke-width=\"0.4\" stroke-linejoin=\"round\"");
+		for (i = 0; i < sm->nvis; i++)
+			put_face(o, sm->m, sm->face[i], v, sm->grey[i], layers);
+		out_str(o, "</g>\n");
+	}
 	out_str(o, "</svg>\n");
 }

@@ -26,6 +26,7 @@
 
 #include "err.h"
 #include "format.h"
+#include "obj.h"
 #include "out.h"
 
 /* Layers, in drawing order (later ones on top). */
@@ -36,9 +37,12 @@ enum svg_layer {
 	SVG_KNOTS = 1 << 3,		/* ticks at C(u_i) */
 	SVG_POINTS = 1 << 4,		/* control points */
 	SVG_CONSTRAINTS = 1 << 5,	/* constraint and force records */
-	SVG_LEGEND = 1 << 6		/* names and colours */
+	SVG_LEGEND = 1 << 6,		/* names and colours */
+	SVG_FACES = 1 << 7,		/* an OBJ mesh's faces, shaded */
+	SVG_EDGES = 1 << 8		/* an OBJ mesh's edges */
 };
-#define SVG_ALL_LAYERS		0x7f
+#define SVG_ALL_LAYERS		0x1ff
+#define SVG_MESH_LAYERS		(SVG_FACES | SVG_EDGES)
 #define SVG_DEFAULT_LAYERS	(SVG_SURFACE | SVG_CURVE | SVG_CONSTRAINTS | SVG_LEGEND)
 
 #define SVG_MAXSIZE	20000	/* largest picture side, in pixels */
@@ -76,6 +80,46 @@ void svg_fit(struct svg_view *v, const struct dm_doc *doc, int layers);
 
 /* Write the picture of doc. */
 void svg_write(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v,
+    int layers);
+
+/*
+ * An OBJ mesh seen along the view's d (dmsvg(1)): its faces that face
+ * the eye, with their shades, far to near.  A face's normal N is its
+ * vector area (Newell's method), oriented by its corners' order (counter-
+ * clockwise seen from the side N points to); it faces the eye when N.d
+ * > 0, which is twice the area of its projection, counter-clockwise on
+ * the screen.  Its shade is the grey round(255 (0.15 + 0.8 max(0, n.L)))
+ * for n = N / |N| and the light L = (-0.3 r + 0.4 u + d) / |..|, from
+ * the upper left near the eye.  Its depth is its corners' mean of p.d;
+ * the far ones come first, and of equal depth the one first in the file.
+ */
+struct svg_mesh {
+	const struct obj_mesh *m;	/* borrowed */
+	long nvis;
+	long *face;		/* nvis: the faces drawn, in drawing order */
+	unsigned char *grey;	/* nvis: their shades */
+};
+
+/*
+ * The faces of m that face the eye of v (only v's directions are used:
+ * the window may change afterwards), sorted, into sm.  A face seen edge
+ * on (N.d = 0) or whose normal or depth is not finite is not drawn.  -1
+ * with e filled when memory runs out.  O(corners + F log F).
+ */
+int svg_mesh_init(struct svg_mesh *sm, const struct obj_mesh *m, const struct svg_view *v,
+    struct dm_err *e);
+void svg_mesh_free(struct svg_mesh *sm);
+
+/* Fit the window to the corners of sm's faces (as svg_fit).  O(corners). */
+void svg_mesh_fit(struct svg_view *v, const struct svg_mesh *sm);
+
+/*
+ * Write the picture of sm: with SVG_FACES each face filled with its
+ * shade, with SVG_EDGES outlined; with SVG_EDGES alone filled white, so
+ * that the nearer faces hide the edges behind them.  A face wholly
+ * outside the picture is not written.  O(corners).
+ */
+void svg_mesh_write(struct dm_out *o, const struct svg_mesh *sm, const struct svg_view *v,
     int layers);
 
 #endif
