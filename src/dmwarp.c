@@ -295,6 +295,10 @@ main(int argc, char *argv[])
 	op.n = 1;
 	parse(argc, argv, &op);
 	r.npose = argc - optind - 1;
+	/* frames lie between poses: with one there is nothing to blend */
+	if (r.npose == 1 && op.n > 1)
+		cli_usage(usage, "-n %ld with one pose: the frames go from each pose to the "
+		    "next (to start at the rest, give REST.dm as the first pose)", op.n);
 	nframes = (long)(r.npose - 1) * op.n + 1;
 	if (nframes > 1 && op.out == NULL)
 		cli_usage(usage, "%ld frames: -o PATTERN names their files", nframes);

@@ -128,6 +128,36 @@ near() {
 	[ -f "$T/g000.obj" ] && [ -f "$T/g002.obj" ] && [ ! -f "$T/g003.obj" ]
 }
 
+@test "dmwarp: -n with one pose: -n 1 is the pose's frame, more a usage error; from the rest by giving it first" {
+	"$BIN/dmwarp" "$T/rig.dm" "$T/moved.dm" < "$T/two.obj" > "$T/pose.obj"
+	"$BIN/dmwarp" -n 1 "$T/rig.dm" "$T/moved.dm" < "$T/two.obj" | cmp - "$T/pose.obj"
+	cd "$T"
+	run_failing 2 "$BIN/dmwarp" -n 3 -o 'k%d.obj' rig.dm moved.dm < two.obj
+	[ "${stderr_lines[0]}" = "dmwarp: -n 3 with one pose: the frames go from each pose to the next (to start at the rest, give REST.dm as the first pose)" ]
+	[[ "${stderr_lines[1]}" == usage:* ]]
+	[ -z "$(ls k*.obj 2>/dev/null)" ]
+	# the rest as the first pose: frame 0 the mesh as read, frame 3 the pose
+	"$BIN/dmwarp" -n 3 -o 'k%d.obj' rig.dm rig.dm moved.dm < two.obj
+	[ "$(ls k*.obj | wc -l)" -eq 4 ]
+	cmp k0.obj two.obj
+	cmp k3.obj pose.obj
+}
+
+@test "dmwarp: the last frame of a sequence is its last pose's frame byte for byte" {
+	# control points where a + 1 (b - a) is not b in doubles, 3 -> 0.1
+	# (dmwarp takes the last frame as the last pose at s = 0; warp_blend's
+	# own s = 1 is test_warp's)
+	printf 'dm 1\ncurve line@5\ndegree 3\ncp 3 3 3\ncp 4 3 3\ncp 5 3 3\ncp 6 3 3\nend\n' > "$T/r3.dm"
+	printf 'dm 1\ncurve line@5\ndegree 3\ncp 0.1 0.1 0.1\ncp 4 0.1 0.1\ncp 5 0.1 0.1\ncp 6 0.1 0.1\nend\n' > "$T/p3.dm"
+	printf 'v 3 3 3\nv 4.5 3 3\nv 6 3 3.5\nf 1 2 3\n' > "$T/m3.obj"
+	"$BIN/dmwarp" "$T/r3.dm" "$T/p3.dm" < "$T/m3.obj" > "$T/last.obj"
+	"$BIN/dmwarp" -n 7 -o "$T/s%d.obj" "$T/r3.dm" "$T/r3.dm" "$T/p3.dm" < "$T/m3.obj"
+	cmp "$T/s7.obj" "$T/last.obj"
+	"$BIN/dmwarp" -n 7 -o "$T/t%d.obj" "$T/r3.dm" "$T/p3.dm" "$T/r3.dm" "$T/p3.dm" < "$T/m3.obj"
+	cmp "$T/t7.obj" "$T/m3.obj"
+	cmp "$T/t14.obj" "$T/last.obj"
+}
+
 @test "dmwarp: normals of moved faces are recomputed, area-weighted; negative indices" {
 	# a flat square of two triangles, one normal each corner; the curve
 	# lifts the corner at (0, 1) by 1

@@ -8,7 +8,9 @@
  *    shares in proportion to the largest falloffs, a curve translated by
  *    d moving it by m f d exactly as computed here from the distance;
  *  - the blend: s = 0 gives a's points, s = 1 b's, bit for bit, and the
- *    weights between stay > 0.
+ *    weights between stay > 0; at s = 1 b's exactly also where a + (b -
+ *    a) is not b in floating point (3 + (0.1 - 3) = 0.1 + 2^-53 8), so
+ *    that a last keyframe is its pose.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -133,11 +135,42 @@ test_blend(void)
 	curve_free(&b);
 }
 
+/* s = 1 where a + 1 (b - a) rounds away from b: the end is b itself. */
+static void
+test_blend_end(void)
+{
+	volatile double x = 3, y = 0.1;
+	struct dm_curve a, b, c;
+	struct dm_err e;
+	double P[16], Q[16];
+	int i, good = 1;
+
+	ok(x + (y - x) != y, "blend end: 3 + (0.1 - 3) is not 0.1 in doubles");
+	for (i = 0; i < 16; i++) {
+		P[i] = x;
+		Q[i] = y;
+	}
+	make_curve(&a, 4, 3, U4, P, 1);
+	make_curve(&b, 4, 3, U4, Q, 1);
+	if (warp_blend(&a, &b, 1.0, &c, &e) < 0) {
+		ok(0, "blend end");
+		return;
+	}
+	for (i = 0; i < 16; i++)
+		if (c.P[i] != Q[i])
+			good = 0;
+	ok(good, "blend end: s = 1 gives b's points and weights bit for bit");
+	curve_free(&a);
+	curve_free(&b);
+	curve_free(&c);
+}
+
 int
 main(void)
 {
 	test_falloff();
 	test_rig_and_bind();
 	test_blend();
+	test_blend_end();
 	return tap_done("test_warp");
 }
