@@ -130,4 +130,17 @@ if have data/face/face.ibl; then
 	made=$((made + 1))
 fi
 
+# The face's expressions by its rig (make face-anim): neutral, happy,
+# angry and sad, shaded and as wireframes.
+if have data/face/rig.dm; then
+	sh data/face/anim.sh "$tmp/anim" > /dev/null || { echo "figures: make face-anim failed" >&2; exit 1; }
+	for p in neutral happy angry sad; do
+		for f in face-$p.svg face-$p-wire.svg; do
+			cp "$tmp/anim/face-anim/$f" "$out/$f"
+			echo "figures: $out/$f"
+		done
+	done
+	made=$((made + 1))
+fi
+
 echo "figures: $made made in $out, $skipped examples skipped"

@@ -282,4 +282,21 @@ near() {
 		! cmp -s "$T/out/face-anim/face.obj" "$T/out/face-anim/face-$p.obj"
 	done
 	[ "$(grep -c 'largest displacement' "$T/err")" -eq 4 ]
+	# the pictures: each expression shaded and as a wireframe, under 160 KB,
+	# the same triangles drawn as the neutral face's but moved
+	a=$T/out/face-anim
+	for p in neutral happy angry sad; do
+		for f in "$a/face-$p.svg" "$a/face-$p-wire.svg"; do
+			[ "$(wc -c < "$f")" -lt 160000 ]
+			[ "$(grep -c '^<polygon' "$f")" -gt 1500 ]
+		done
+		grep -q 'id="layer-faces"' "$a/face-$p.svg"
+		grep -q 'id="layer-edges"' "$a/face-$p-wire.svg"
+		[ "$p" = neutral ] || ! cmp -s "$a/face-neutral.svg" "$a/face-$p.svg"
+	done
+	# and data/figures/ holds what make figures copies from them
+	for f in "$BATS_TEST_DIRNAME"/../data/figures/face-*.svg; do
+		case $f in */face.svg|*/face-reduce.svg) continue ;; esac
+		cmp "$f" "$a/$(basename "$f")"
+	done
 }
