@@ -469,4 +469,9 @@ cube() {
 	expect_bad_input "dmsvg: $T/b4.obj:2: " "not a number" "$BIN/dmsvg" "$T/b4.obj"
 	printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n' > "$T/b5.obj"
 	expect_bad_input "dmsvg: $T/b5.obj:4: " "bad vertex index" "$BIN/dmsvg" "$T/b5.obj"
+	# the lines read to tell the formats apart keep their numbers, in both
+	printf '# c\n\n  # c\nv 0 0 0\nv 1 0 0\nf 1 2 3\n' > "$T/b6.obj"
+	expect_bad_input "dmsvg: <stdin>:6: " "does not exist" sh -c "\"$BIN/dmsvg\" < \"$T/b6.obj\""
+	printf '# c\n\n  # c\ncurve a\ndegree 1\nbogus 1\n' > "$T/b7.dm"
+	expect_bad_input "dmsvg: <stdin>:6: " "bogus" sh -c "\"$BIN/dmsvg\" < \"$T/b7.dm\""
 }
