@@ -33,8 +33,8 @@ test_layers(void)
 	ok(svg_layers("knots,points", &m) == 0 && m == (SVG_KNOTS | SVG_POINTS),
 	    "layers: knots,points");
 	ok(svg_layers("all", &m) == 0 && m == SVG_ALL_LAYERS, "layers: all");
-	ok(svg_layers("surface,polygon,curve,knots,points,constraints,legend", &m) == 0 &&
-	    m == SVG_ALL_LAYERS, "layers: every name is all");
+	ok(svg_layers("surface,polygon,curve,knots,points,constraints,legend,faces,edges",
+	    &m) == 0 && m == SVG_ALL_LAYERS, "layers: every name is all");
 	ok(svg_layers("", &m) < 0, "layers: empty list refused");
 	ok(svg_layers("curve,", &m) < 0, "layers: trailing comma refused");
 	ok(svg_layers("curves", &m) < 0, "layers: a longer word refused");
