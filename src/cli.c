@@ -334,3 +334,103 @@ cli_epoch(long long *t, struct dm_err *e)
 		    s, CLI_MAXEPOCH);
 	return 0;
 }
+
+/* The last part of a path. */
+static const char *
+path_base(const char *path)
+{
+	const char *s = strrchr(path, '/');
+
+	return s ? s + 1 : path;
+}
+
+/* What cli_write hands a CAD writer. */
+struct cad_job {
+	cad_writer *fn;
+	const struct dm_doc *doc;
+	const struct cad_opts *opt;
+};
+
+static int
+write_cad(struct dm_out *o, const void *what, struct dm_err *e)
+{
+	const struct cad_job *j = what;
+
+	return j->fn(o, j->doc, j->opt, e);
+}
+
+int
+cli_cad_write(int argc, char *argv[], const char *usage, cad_writer *fn)
+{
+	struct cad_opts opt = { CAD_MM, 0, NULL, NULL };
+	struct cli_io io = { NULL, NULL };
+	struct cad_job j = { fn, NULL, &opt };
+	struct dm_doc doc;
+	struct dm_err e;
+	int ch, u;
+
+	while ((ch = cli_getopt(argc, argv, "U:ho:", usage, &io)) != -1) {
+		if (ch == 'U') {
+			if ((u = cad_unit_parse(optarg)) < 0)
+				cli_badarg(usage, ch, optarg, "mm, cm, m or in");
+			opt.unit = (enum cad_unit)u;
+		}
+	}
+	if (cli_epoch(&opt.date, &e) < 0 || dm_read_path(io.in, &doc, &e) < 0)
+		cli_fail(&e);
+	opt.product = path_base(doc.file);
+	opt.file = io.out && strcmp(io.out, "-") != 0 ? path_base(io.out) : "-";
+	j.doc = &doc;
+	if (cli_write(io.out, write_cad, &j, &e) < 0)
+		cli_fail(&e);
+	dm_doc_free(&doc);
+	return 0;
+}
+
+/* A thing a reader skips: one line on standard error, as a diagnostic. */
+static void
+cad_warn(void *ctx, const char *file, long line, const char *msg)
+{
+	struct dm_err e;
+
+	(void)ctx;
+	e.cls = DM_EINPUT;
+	e.file = file;
+	e.line = line;
+	snprintf(e.msg, sizeof e.msg, "%s", msg);
+	cli_report(&e);
+}
+
+static int
+read_cad(cad_reader *fn, const char *path, struct dm_doc *doc, struct dm_err *e)
+{
+	FILE *f = stdin;
+	const char *name = "<stdin>";
+	int rc;
+
+	if (path != NULL && strcmp(path, "-") != 0) {
+		if ((f = fopen(path, "r")) == NULL)
+			return dm_errc(e, DM_ESYSTEM, path, 0, "cannot open: %s", strerror(errno));
+		name = path;
+	}
+	rc = fn(f, name, doc, cad_warn, NULL, e);
+	if (f != stdin)
+		fclose(f);
+	return rc;
+}
+
+int
+cli_cad_read(int argc, char *argv[], const char *usage, cad_reader *fn)
+{
+	struct cli_io io = { NULL, NULL };
+	struct dm_doc doc;
+	struct dm_err e;
+
+	while (cli_getopt(argc, argv, "ho:", usage, &io) != -1)
+		;
+	if (read_cad(fn, io.in, &doc, &e) < 0 ||
+	    cli_write(io.out, cli_write_doc, &doc, &e) < 0)
+		cli_fail(&e);
+	dm_doc_free(&doc);
+	return 0;
+}

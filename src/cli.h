@@ -8,6 +8,7 @@
 #ifndef DM_CLI_H
 #define DM_CLI_H
 
+#include "cad.h"
 #include "doc.h"
 #include "err.h"
 #include "out.h"
@@ -124,5 +125,23 @@ int cli_run(const char *in, const char *out, dm_transform *fn, const void *opts,
  */
 #define CLI_MAXEPOCH 253402300799LL	/* the last second of the year 9999 */
 int cli_epoch(long long *t, struct dm_err *e);
+
+/*
+ * The whole main of a CAD exchange writer (dmiges, dmstep) after
+ * cli_init: "PROG [-U mm|cm|m|in] [-o OUT] [FILE]", the dm(5) stream FILE
+ * written by fn with the date of cli_epoch, the product named after the
+ * input's last path part and the file after the output's ("-" for
+ * standard output).  Returns 0; on any failure it exits as cli_fail or
+ * cli_usage do.
+ */
+int cli_cad_write(int argc, char *argv[], const char *usage, cad_writer *fn);
+
+/*
+ * The whole main of a CAD exchange reader (igestodm, steptodm) after
+ * cli_init: "PROG [-o OUT] [FILE]", FILE read by fn, each thing it skips
+ * reported on standard error as a diagnostic (exit status unchanged), the
+ * result written as a dm(5) stream.  Returns 0, or exits as cli_fail does.
+ */
+int cli_cad_read(int argc, char *argv[], const char *usage, cad_reader *fn);
 
 #endif

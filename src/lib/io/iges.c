@@ -53,23 +53,13 @@ struct ent {
 	char label[9];
 };
 
+/* The Global section's units flag and name (parameters 14, 15) of each cad_unit. */
 static const struct {
-	const char *arg, *name;
+	const char *name;
 	int flag;
-} units[IGES_NUNIT] = {
-	{ "mm", "MM", 2 }, { "cm", "CM", 10 }, { "m", "M", 6 }, { "in", "INCH", 1 }
+} units[CAD_NUNIT] = {
+	{ "MM", 2 }, { "CM", 10 }, { "M", 6 }, { "INCH", 1 }
 };
-
-int
-iges_unit_parse(const char *s)
-{
-	int k;
-
-	for (k = 0; k < IGES_NUNIT; k++)
-		if (strcmp(s, units[k].arg) == 0)
-			return k;
-	return -1;
-}
 
 static void
 end_line(struct sect *s)
@@ -483,24 +473,6 @@ date_text(long long t, char out[16])
 	out[15] = '\0';
 }
 
-/* The largest |coordinate| of a control point of doc. */
-static double
-max_coord(const struct dm_doc *doc)
-{
-	double m = 0;
-	const double *P;
-	size_t i, n;
-	int j, k;
-
-	for (j = 0; j < doc->nobj; j++) {
-		P = dm_obj_points(&doc->obj[j], &n);
-		for (i = 0; i < n; i++)
-			for (k = 0; k < 3; k++)
-				m = fmax(m, fabs(P[4 * i + (size_t)k]));
-	}
-	return m;
-}
-
 /*
  * The 26 parameters: delimiters; sender's product, file name, system,
  * preprocessor; the integer and floating-point ranges of the sending
@@ -511,10 +483,10 @@ max_coord(const struct dm_doc *doc)
  * application protocol (empty).
  */
 static void
-global_section(struct sect *s, const struct dm_doc *doc, const struct iges_opts *opt)
+global_section(struct sect *s, const struct dm_doc *doc, const struct cad_opts *opt)
 {
 	char date[16];
-	double big = max_coord(doc);
+	double big = cad_max_coord(doc);
 
 	date_text(opt->date, date);
 	put_string(s, ",", ',');
@@ -590,7 +562,7 @@ directory(struct dm_out *o, const struct ent *t, int n)
 }
 
 int
-iges_write(struct dm_out *o, const struct dm_doc *doc, const struct iges_opts *opt,
+iges_write(struct dm_out *o, const struct dm_doc *doc, const struct cad_opts *opt,
     struct dm_err *e)
 {
 	struct sect s = { o, 'S', 72, 0, 0, "", 0 }, g = { o, 'G', 72, 0, 0, "", 0 };
@@ -1654,7 +1626,7 @@ set_name(struct reader *r, const struct de *d, struct dm_object *ob)
 
 /* The warnings, in the directory's order. */
 static void
-warnings(struct reader *r, iges_warn_fn *warn, void *ctx)
+warnings(struct reader *r, cad_warn_fn *warn, void *ctx)
 {
 	char msg[200];
 	size_t i;
@@ -1953,7 +1925,7 @@ reader_free(struct reader *r)
 }
 
 int
-iges_read(FILE *f, const char *name, struct dm_doc *doc, iges_warn_fn *warn,
+iges_read(FILE *f, const char *name, struct dm_doc *doc, cad_warn_fn *warn,
     void *ctx, struct dm_err *e)
 {
 	struct reader r;

@@ -15,26 +15,12 @@
 
 #include <stdio.h>
 
+#include "cad.h"
 #include "doc.h"
 #include "err.h"
 #include "out.h"
 
 #define IGES_MAXSEQ	9999999L	/* a section's lines: the 7 digits of the field */
-
-/* The units the Global section declares (its flag and name, param 14, 15). */
-enum iges_unit { IGES_MM, IGES_CM, IGES_M, IGES_IN, IGES_NUNIT };
-
-struct iges_opts {
-	enum iges_unit unit;
-	long long date;		/* of the file and the model: seconds since 1970 UTC */
-	const char *product;	/* the sender's product name (Global 3 and 12) */
-	const char *file;	/* the file's name (Global 4) */
-};
-
-/*
- * The unit named "mm", "cm", "m" or "in": its enum value, or -1.  O(1).
- */
-int iges_unit_parse(const char *s);
 
 /*
  * Write doc as one IGES file: each curve one entity 126, each surface
@@ -46,14 +32,8 @@ int iges_unit_parse(const char *s);
  * filled (class limit) when a section would need more than IGES_MAXSEQ
  * lines.  O(size) time, O(objects) memory besides the output buffer.
  */
-int iges_write(struct dm_out *o, const struct dm_doc *doc, const struct iges_opts *opt,
+int iges_write(struct dm_out *o, const struct dm_doc *doc, const struct cad_opts *opt,
     struct dm_err *e);
-
-/*
- * A warning of the reader: an entity it does not convert (what igestodm
- * prints on standard error).  ctx is the caller's.
- */
-typedef void iges_warn_fn(void *ctx, const char *file, long line, const char *msg);
 
 /*
  * Read an IGES file from f (named name in messages) into doc: entities
@@ -74,7 +54,7 @@ typedef void iges_warn_fn(void *ctx, const char *file, long line, const char *ms
  * then empty.  Memory: the directory (40 bytes an entity) and the
  * largest converted entity, besides doc.  O(size) time.
  */
-int iges_read(FILE *f, const char *name, struct dm_doc *doc, iges_warn_fn *warn,
+int iges_read(FILE *f, const char *name, struct dm_doc *doc, cad_warn_fn *warn,
     void *ctx, struct dm_err *e);
 
 #endif

@@ -44,22 +44,8 @@ struct wr {
 	long id;		/* the last instance's id */
 };
 
-static const struct {
-	const char *arg, *prefix;
-} units[STEP_NUNIT] = {
-	{ "mm", ".MILLI." }, { "cm", ".CENTI." }, { "m", "$" }, { "in", NULL }
-};
-
-int
-step_unit_parse(const char *s)
-{
-	int k;
-
-	for (k = 0; k < STEP_NUNIT; k++)
-		if (strcmp(s, units[k].arg) == 0)
-			return k;
-	return -1;
-}
+/* The SI prefix of each cad_unit's length unit (the inch: millimetres converted). */
+static const char *const prefix[CAD_NUNIT] = { ".MILLI.", ".CENTI.", "$", NULL };
 
 /* A token: on the next line, indented, when it would pass WIDTH. */
 static void
@@ -327,7 +313,7 @@ surface(struct wr *w, const struct dm_surface *s)
 }
 
 static void
-header(struct wr *w, const struct step_opts *opt)
+header(struct wr *w, const struct cad_opts *opt)
 {
 	struct tm tm;
 	time_t t = (time_t)opt->date;
@@ -350,24 +336,6 @@ header(struct wr *w, const struct step_opts *opt)
 	out_str(w->o, "ENDSEC;\nDATA;\n");
 }
 
-/* The largest |coordinate| of a control point of doc. */
-static double
-max_coord(const struct dm_doc *doc)
-{
-	double m = 0;
-	const double *P;
-	size_t i, n;
-	int j, k;
-
-	for (j = 0; j < doc->nobj; j++) {
-		P = dm_obj_points(&doc->obj[j], &n);
-		for (i = 0; i < n; i++)
-			for (k = 0; k < 3; k++)
-				m = fmax(m, fabs(P[4 * i + (size_t)k]));
-	}
-	return m;
-}
-
 /*
  * The length unit of -U (an inch as the SI millimetre times 25.4), the
  * radian and the steradian; then the uncertainty, 1e-10 of the largest
@@ -375,17 +343,17 @@ max_coord(const struct dm_doc *doc)
  * context's id.
  */
 static long
-context(struct wr *w, const struct dm_doc *doc, enum step_unit unit)
+context(struct wr *w, const struct dm_doc *doc, enum cad_unit unit)
 {
 	long len, mm, ex, unc, rad;
-	double big = max_coord(doc);
+	double big = cad_max_coord(doc);
 
 	len = begin_inst(w);
 	puts_(w, "(LENGTH_UNIT()NAMED_UNIT(*)SI_UNIT(");
-	puts_(w, units[unit].prefix ? units[unit].prefix : ".MILLI.");
+	puts_(w, prefix[unit] ? prefix[unit] : ".MILLI.");
 	puts_(w, ",.METRE.))");
 	end_inst(w);
-	if (unit == STEP_IN) {
+	if (unit == CAD_IN) {
 		mm = len;
 		begin_inst(w);
 		puts_(w, "LENGTH_MEASURE_WITH_UNIT(LENGTH_MEASURE(25.4),");
@@ -484,7 +452,7 @@ product(struct wr *w, long rep, const char *name)
 }
 
 int
-step_write(struct dm_out *o, const struct dm_doc *doc, const struct step_opts *opt,
+step_write(struct dm_out *o, const struct dm_doc *doc, const struct cad_opts *opt,
     struct dm_err *e)
 {
 	struct wr w = { o, 0, 0 };
@@ -1857,7 +1825,7 @@ type_text(const struct reader *r, size_t i, char *t, size_t size)
  * warning for each instance held or unreferred to and not read.
  */
 static int
-finish(struct reader *r, step_warn_fn *warn, void *ctx)
+finish(struct reader *r, cad_warn_fn *warn, void *ctx)
 {
 	char t[160], msg[256];
 	size_t k, i;
@@ -1918,7 +1886,7 @@ reader_free(struct reader *r)
 }
 
 int
-step_read(FILE *f, const char *name, struct dm_doc *doc, step_warn_fn *warn,
+step_read(FILE *f, const char *name, struct dm_doc *doc, cad_warn_fn *warn,
     void *ctx, struct dm_err *e)
 {
 	struct reader *r;

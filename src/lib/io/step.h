@@ -16,22 +16,10 @@
 
 #include <stdio.h>
 
+#include "cad.h"
 #include "doc.h"
 #include "err.h"
 #include "out.h"
-
-/* The length unit the file declares (the representation context's). */
-enum step_unit { STEP_MM, STEP_CM, STEP_M, STEP_IN, STEP_NUNIT };
-
-struct step_opts {
-	enum step_unit unit;
-	long long date;		/* the file's time stamp: seconds since 1970 UTC */
-	const char *product;	/* the product's name and id */
-	const char *file;	/* the file's name (FILE_NAME) */
-};
-
-/* The unit named "mm", "cm", "m" or "in": its enum value, or -1.  O(1). */
-int step_unit_parse(const char *s);
 
 /*
  * Write doc as one STEP file: each object's control points as
@@ -46,11 +34,8 @@ int step_unit_parse(const char *s);
  * time, O(objects) memory besides the output buffer; -1 with e filled
  * (no memory) on failure.
  */
-int step_write(struct dm_out *o, const struct dm_doc *doc, const struct step_opts *opt,
+int step_write(struct dm_out *o, const struct dm_doc *doc, const struct cad_opts *opt,
     struct dm_err *e);
-
-/* A warning of the reader: an instance it does not convert.  ctx is the caller's. */
-typedef void step_warn_fn(void *ctx, const char *file, long line, const char *msg);
 
 /*
  * Read a STEP file from f (named name in messages) into doc: the B-spline
@@ -74,7 +59,7 @@ typedef void step_warn_fn(void *ctx, const char *file, long line, const char *ms
  * parameter of the B-splines and the structure read (those of the
  * instances skipped are scanned, not kept).  O(size) time.
  */
-int step_read(FILE *f, const char *name, struct dm_doc *doc, step_warn_fn *warn,
+int step_read(FILE *f, const char *name, struct dm_doc *doc, cad_warn_fn *warn,
     void *ctx, struct dm_err *e);
 
 #endif
