@@ -17,49 +17,6 @@ setup() {
 	"$BIN/dmiges" "$T/line.dm" > "$T/line.igs"
 }
 
-# numbers < dm: every token of the stream, numbers as %.17g, one a line,
-# without the knot records' keywords (writers split them differently);
-# the curves and surfaces only (constraints have no place in IGES)
-numbers() {
-	awk '$1 == "curve" || $1 == "surface" { on = 1 } !on { next } $1 == "end" { on = 0 }
-	    { for (i = 1; i <= NF; i++)
-		if ($i ~ /^[-+.0-9]/) printf "%.17g\n", $i; else if ($i !~ /knots$/) print $i }'
-}
-
-# random SEED: random curves and surfaces, rational and not, clamped and
-# unclamped knots, numbers of 17 digits
-random() {
-	awk -v seed="$1" 'function r() { return sprintf("%.17g", rand() * 20 - 10) }
-	BEGIN { srand(seed)
-	for (o = 0; o < 6; o++) {
-		rat = o % 2; p = 1 + int(rand() * 5); n = p + 1 + int(rand() * 8)
-		if (o < 4) {
-			print "curve c" o; print "degree " p
-			k = ""; u = 0
-			for (i = 0; i < n + p + 1; i++) {
-				if (o < 2 && (i <= p || i >= n)) { k = k " " (i <= p ? 0 : 1); continue }
-				u += rand(); k = k " " sprintf("%.17g", u)
-			}
-			if (o < 2) { k = ""; for (i = 0; i <= p; i++) k = k " 0"
-				for (i = 1; i < n - p; i++) k = k " " sprintf("%.17g", i / (n - p) + rand() / (4 * (n - p)))
-				for (i = 0; i <= p; i++) k = k " 1" }
-			print "knots" k
-			for (i = 0; i < n; i++) print "cp", r(), r(), r(), (rat ? sprintf("%.17g", 0.1 + rand() * 3) : "")
-		} else {
-			q = 1 + int(rand() * 3); m = q + 1 + int(rand() * 5)
-			print "surface s" o; print "degree " p " " q; print "size " n " " m
-			k = ""; u = 0
-			for (i = 0; i < n + p + 1; i++) { u += rand(); k = k " " sprintf("%.17g", u) }
-			print "uknots" k
-			k = ""
-			for (i = 0; i < m + q + 1; i++) k = k " " (i <= q ? 0 : i >= m ? 1 : sprintf("%.17g", (i - q) / (m - q)))
-			print "vknots" k
-			for (i = 0; i < n * m; i++) print "cp", r(), r(), r(), (rat ? sprintf("%.17g", 0.1 + rand() * 3) : "")
-		}
-		print "end"
-	} }' | sed 's/ $//'
-}
-
 @test "round trip: dm -> IGES -> dm gives the same numbers, bit for bit" {
 	"$BIN/dmsolve" "$D/ex4" | "$BIN/dmrevolve" -a y > "$T/pot.dm"
 	"$BIN/dmiges" "$T/pot.dm" | "$BIN/igestodm" > "$T/back.dm"

@@ -17,45 +17,6 @@ setup() {
 	D=$BATS_TEST_DIRNAME/../data
 }
 
-# numbers < dm: every token of the curves and surfaces, numbers as
-# %.17g, one a line, without the knot records' keywords
-numbers() {
-	awk '$1 == "curve" || $1 == "surface" { on = 1 } !on { next } $1 == "end" { on = 0 }
-	    { for (i = 1; i <= NF; i++)
-		if ($i ~ /^[-+.0-9]/) printf "%.17g\n", $i; else if ($i !~ /knots$/) print $i }'
-}
-
-# random SEED: random curves and surfaces, rational and not, clamped and
-# unclamped knots, numbers of 17 digits
-random() {
-	awk -v seed="$1" 'function r() { return sprintf("%.17g", rand() * 20 - 10) }
-	BEGIN { srand(seed)
-	for (o = 0; o < 6; o++) {
-		rat = o % 2; p = 1 + int(rand() * 5); n = p + 1 + int(rand() * 8)
-		if (o < 4) {
-			print "curve c" o; print "degree " p
-			k = ""; u = 0
-			if (o < 2) { for (i = 0; i <= p; i++) k = k " 0"
-				for (i = 1; i < n - p; i++) k = k " " sprintf("%.17g", i / (n - p) + rand() / (4 * (n - p)))
-				for (i = 0; i <= p; i++) k = k " 1" }
-			else for (i = 0; i < n + p + 1; i++) { u += rand(); k = k " " sprintf("%.17g", u) }
-			print "knots" k
-			for (i = 0; i < n; i++) print "cp", r(), r(), r(), (rat ? sprintf("%.17g", 0.1 + rand() * 3) : "")
-		} else {
-			q = 1 + int(rand() * 3); m = q + 1 + int(rand() * 5)
-			print "surface s" o; print "degree " p " " q; print "size " n " " m
-			k = ""; u = 0
-			for (i = 0; i < n + p + 1; i++) { u += rand(); k = k " " sprintf("%.17g", u) }
-			print "uknots" k
-			k = ""
-			for (i = 0; i < m + q + 1; i++) k = k " " (i <= q ? 0 : i >= m ? 1 : sprintf("%.17g", (i - q) / (m - q)))
-			print "vknots" k
-			for (i = 0; i < n * m; i++) print "cp", r(), r(), r(), (rat ? sprintf("%.17g", 0.1 + rand() * 3) : "")
-		}
-		print "end"
-	} }' | sed 's/ $//'
-}
-
 @test "round trip: dm -> STEP -> dm gives the same numbers, bit for bit" {
 	"$BIN/dmsolve" "$D/ex4" | "$BIN/dmrevolve" -a y > "$T/pot.dm"
 	"$BIN/dmstep" "$T/pot.dm" | "$BIN/steptodm" | cmp - "$T/pot.dm"
