@@ -292,29 +292,22 @@ equidistribute(const struct hspline *h, int N, double *U, struct dm_err *e)
 }
 
 /*
- * The knots of N control points for h (N < h->n).  The knots that go
- * exactly (their removal costs a bound of rounding size, as knots
- * inserted into a simpler curve) go first; when what is left has no
- * more than N points, its knots are kept and made up to N with knots
- * that went (pad_knots), so the shape is kept exactly; else the N knots
- * equidistribute the error density of what is left.  O(n p^2 D).
+ * The knots of N control points for h (N < h->n), r being h with the
+ * knots that go exactly removed (their removal costs a bound of rounding
+ * size, as knots inserted into a simpler curve): when r has no more than
+ * N points, its knots are kept and made up to N with knots that went
+ * (pad_knots), so the shape is kept exactly; else the N knots
+ * equidistribute the error density of r.  O(n p D).
  */
 static int
-choose_knots(const struct hspline *h, int N, double *U, struct dm_err *e)
+choose_knots(const struct hspline *h, const struct hspline *r, int N, double *U,
+    struct dm_err *e)
 {
-	struct hspline r;
-	double spent;
-	int rc;
-
-	if (removal(h, scale(h) * EXACT, &r, &spent, e) < 0)
-		return -1;
-	if (r.n <= N) {
-		pad_knots(h, &r, N, U);
-		rc = 0;
-	} else
-		rc = equidistribute(&r, N, U, e);
-	hs_free(&r);
-	return rc;
+	if (r->n <= N) {
+		pad_knots(h, r, N, U);
+		return 0;
+	}
+	return equidistribute(r, N, U, e);
 }
 
 /*
@@ -495,7 +488,19 @@ done:
 	return rc;
 }
 
-/* A candidate of the searches: kept in *best when fewer points, or as few and nearer. */
+/*
+ * What the searches of one direction share: h, its cross-direction
+ * refinement, the method, and h with its exact knots removed, made at
+ * the first projection and kept (it is the same for every N).
+ */
+struct search {
+	const struct hspline *h;
+	const struct hs_cross *x;
+	int naive;
+	struct hspline exact;
+};
+
+/* A candidate within: kept in *best when fewer points, or as few and nearer. */
 static void
 consider(struct hspline *c, double dev, struct hspline *best, double *bdev)
 {
@@ -507,54 +512,51 @@ consider(struct hspline *c, double dev, struct hspline *best, double *bdev)
 		hs_free(c);
 }
 
-/* The projection onto choose_knots' N knots, and its bound into *dev. */
+/* The candidate of N points by the search's method, and its bound into *dev. */
 static int
-project_n(const struct hspline *h, const struct hs_cross *x, int N, struct hspline *out,
-    double *dev, struct dm_err *e)
+candidate(struct search *sr, int N, struct hspline *out, double *dev, struct dm_err *e)
 {
-	double *U;
+	const struct hspline *h = sr->h;
+	double *U, spent;
 	int rc;
 
-	if ((U = mem_work((size_t)N + (size_t)h->p + 1, 1, "reduction", e)) == NULL)
-		return -1;
-	rc = choose_knots(h, N, U, e);
-	if (rc == 0)
-		rc = project(h, U, N, out, e);
-	free(U);
-	if (rc == 0 && (rc = hs_deviation(h, out, x, bound_split(h), dev, e)) < 0)
+	if (sr->naive)
+		rc = naive(h, N, out, e);
+	else {
+		if (sr->exact.P == NULL &&
+		    removal(h, scale(h) * EXACT, &sr->exact, &spent, e) < 0)
+			return -1;
+		if ((U = mem_work((size_t)N + (size_t)h->p + 1, 1, "reduction", e)) == NULL)
+			return -1;
+		rc = choose_knots(h, &sr->exact, N, U, e);
+		if (rc == 0)
+			rc = project(h, U, N, out, e);
+		free(U);
+	}
+	if (rc == 0 && (rc = hs_deviation(h, out, sr->x, bound_split(h), dev, e)) < 0)
 		hs_free(out);
 	return rc;
 }
 
 /*
- * Within tol: the removal at tol (within by its bound), then the least N
- * below its count whose projection is within, by bisection (the
- * deviation falls with N but for rare steps, so a still smaller N may be
- * within too).  A projection that cannot be solved accurately counts as
- * not within.  The fewer points, or of as many the nearer, into out.
- * O(log n) projections.
+ * The least N with lo < N < hi whose candidate is within tol, by
+ * bisection (the deviation falls with N but for rare steps, so a still
+ * smaller N may be within too), into *best as consider says.  A candidate that cannot be
+ * solved accurately counts as not within.  O(log (hi - lo)) candidates.
  */
 static int
-within_tol(const struct hspline *h, const struct hs_cross *x, double tol,
-    struct hspline *out, double *dev, struct dm_err *e)
+bisect(struct search *sr, int lo, int hi, double tol, struct hspline *best, double *bdev,
+    struct dm_err *e)
 {
-	struct hspline best, f;
-	double bdev, spent, d;
-	int lo = h->p, hi, mid;
+	struct hspline f;
 	struct dm_err e1;
+	double d;
+	int mid;
 
-	if (removal(h, tol, &best, &spent, e) < 0)
-		return -1;
-	if (hs_deviation(h, &best, x, bound_split(h), &bdev, e) < 0) {
-		hs_free(&best);
-		return -1;
-	}
-	bdev = fmin(bdev, spent);
-	for (hi = best.n + 1; hi - lo > 1; ) {
+	while (hi - lo > 1) {
 		mid = lo + (hi - lo) / 2;
-		if (project_n(h, x, mid, &f, &d, &e1) < 0) {
+		if (candidate(sr, mid, &f, &d, &e1) < 0) {
 			if (e1.cls != DM_ENUMERIC) {
-				hs_free(&best);
 				*e = e1;
 				return -1;
 			}
@@ -562,49 +564,46 @@ within_tol(const struct hspline *h, const struct hs_cross *x, double tol,
 			memset(&f, 0, sizeof f);
 		}
 		if (d <= tol) {
-			consider(&f, d, &best, &bdev);
+			consider(&f, d, best, bdev);
 			hi = mid;
 		} else {
 			hs_free(&f);
 			lo = mid;
 		}
 	}
-	*out = best;
-	*dev = bdev;
 	return 0;
 }
 
-/* The naive way within tol: the least N whose re-interpolation is within, by bisection. */
+/*
+ * Within tol: the removal at tol (within by its bound) and the
+ * bisection below its count; naively, the bisection below h's count, h
+ * itself when no fewer points are within.  Into out, *dev its bound.
+ */
 static int
-naive_tol(const struct hspline *h, const struct hs_cross *x, double tol,
-    struct hspline *out, double *dev, struct dm_err *e)
+within_tol(struct search *sr, double tol, struct hspline *out, double *dev,
+    struct dm_err *e)
 {
-	struct hspline f;
-	int lo = h->p, hi = h->n, mid;
-	double d, hidev = 0;
+	const struct hspline *h = sr->h;
+	double spent;
+	int hi = h->n;
 
 	memset(out, 0, sizeof *out);
-	while (hi - lo > 1) {
-		mid = lo + (hi - lo) / 2;
-		if (naive(h, mid, &f, e) < 0 || hs_deviation(h, &f, x, bound_split(h), &d, e) < 0) {
-			hs_free(&f);
+	*dev = 0;
+	if (!sr->naive) {
+		if (removal(h, tol, out, &spent, e) < 0)
+			return -1;
+		if (hs_deviation(h, out, sr->x, bound_split(h), dev, e) < 0) {
 			hs_free(out);
 			return -1;
 		}
-		if (d <= tol) {
-			hs_free(out);
-			*out = f;
-			hidev = d;
-			hi = mid;
-		} else {
-			hs_free(&f);
-			lo = mid;
-		}
+		*dev = fmin(*dev, spent);
+		hi = out->n + 1;
 	}
-	*dev = hidev;
-	if (out->P == NULL)
-		return copy(h, out, e);
-	return 0;
+	if (bisect(sr, h->p, hi, tol, out, dev, e) < 0) {
+		hs_free(out);
+		return -1;
+	}
+	return out->P == NULL ? copy(h, out, e) : 0;
 }
 
 /*
@@ -615,20 +614,19 @@ static int
 reduce_dir(const struct hspline *h, const struct hs_cross *x, const struct reduce_opts *o,
     double tol, struct hspline *out, double *dev, struct dm_err *e)
 {
+	struct search sr = { h, x, o->naive, { 0 } };
 	int N = 0, rc;
 
 	*dev = 0;
 	if (o->tol > 0)
-		return o->naive ? naive_tol(h, x, tol, out, dev, e) : within_tol(h, x, tol, out, dev, e);
-	if (target(o, h, &N, e) < 0)
-		return -1;
-	if (N == h->n)
-		return copy(h, out, e);
-	if (!o->naive)
-		return project_n(h, x, N, out, dev, e);
-	rc = naive(h, N, out, e);
-	if (rc == 0 && (rc = hs_deviation(h, out, x, bound_split(h), dev, e)) < 0)
-		hs_free(out);
+		rc = within_tol(&sr, tol, out, dev, e);
+	else if (target(o, h, &N, e) < 0)
+		rc = -1;
+	else if (N == h->n)
+		rc = copy(h, out, e);
+	else
+		rc = candidate(&sr, N, out, dev, e);
+	hs_free(&sr.exact);
 	return rc;
 }
 
