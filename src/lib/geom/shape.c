@@ -92,3 +92,35 @@ shape_surface_closed(const struct dm_surface *s, int dir, double eps)
 		return closed_dir(s->P, s->nu, s->nv, 4 * (size_t)s->nv, 4, s->p, s->U, eps);
 	return closed_dir(s->P, s->nv, s->nu, 4, 4 * (size_t)s->nv, s->q, s->V, eps);
 }
+
+void
+shape_orient(double n[3])
+{
+	int big = 0, k;
+
+	for (k = 1; k < 3; k++)
+		if (fabs(n[k]) > fabs(n[big]))
+			big = k;
+	if (n[big] < 0)
+		for (k = 0; k < 3; k++)
+			n[k] = -n[k];
+	for (k = 0; k < 3; k++)
+		if (n[k] == 0)
+			n[k] = 0;	/* no -0 */
+}
+
+int
+shape_in_plane(const double *P, size_t n, const double nrm[3], double eps)
+{
+	double d;
+	size_t i;
+	int k;
+
+	for (i = 0; i < n; i++) {
+		for (d = 0, k = 0; k < 3; k++)
+			d += (P[4 * i + (size_t)k] - P[k]) * nrm[k];
+		if (fabs(d) > eps)
+			return 0;
+	}
+	return 1;
+}

@@ -28,4 +28,17 @@ int shape_curve_closed(const struct dm_curve *c, double eps);
  */
 int shape_surface_closed(const struct dm_surface *s, int dir, double eps);
 
+/*
+ * A plane's unit normal n made the one of its two that the writers
+ * choose: the largest component (the first of equals) positive, and no
+ * component -0, so that the same plane gives the same numbers.  O(1).
+ */
+void shape_orient(double n[3]);
+
+/*
+ * Whether the n points P (x, y, z of 4 numbers each) lie within eps of
+ * the plane through the first with unit normal nrm.  O(n).
+ */
+int shape_in_plane(const double *P, size_t n, const double nrm[3], double eps);
+
 #endif

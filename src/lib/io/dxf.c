@@ -20,6 +20,7 @@
 #include "mem.h"
 #include "num.h"
 #include "sample.h"
+#include "shape.h"
 #include "surface.h"
 
 /* ---- sampling ---- */
@@ -224,28 +225,9 @@ spline_flags(const struct dm_curve *c, struct dxf_item *it)
 		len = sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
 		for (k = 0; k < 3; k++)
 			nrm[k] /= len;
-		/* the sign that makes the largest component positive */
-		for (big = 0, k = 1; k < 3; k++)
-			if (fabs(nrm[k]) > fabs(nrm[big]))
-				big = k;
-		if (nrm[big] < 0)
-			for (k = 0; k < 3; k++)
-				nrm[k] = -nrm[k];
-		for (k = 0; k < 3; k++)
-			if (nrm[k] == 0)
-				nrm[k] = 0;	/* no -0 */
-		flags |= 8;
-		if (!(flags & 16))
-			for (i = 0; i < c->n; i++) {
-				double d = 0;
-
-				for (k = 0; k < 3; k++)
-					d += (P[4 * i + k] - P[k]) * nrm[k];
-				if (fabs(d) > eps) {
-					flags &= ~8;
-					break;
-				}
-			}
+		shape_orient(nrm);
+		if ((flags & 16) || shape_in_plane(P, (size_t)c->n, nrm, eps))
+			flags |= 8;
 	} else
 		flags |= 8 | 16;	/* all control points coincide */
 	curve_point(c, curve_tmin(c), ends[0]);

@@ -204,24 +204,10 @@ plane(const double *P, int n, double nrm[3])
 			nrm[k] = (k == big) - u[big] * u[k];
 	}
 	len = hypot(hypot(nrm[0], nrm[1]), nrm[2]);
-	for (big = 0, k = 0; k < 3; k++) {
-		nrm[k] /= len;
-		if (fabs(nrm[k]) > fabs(nrm[big]))
-			big = k;
-	}
-	if (nrm[big] < 0)
-		for (k = 0; k < 3; k++)
-			nrm[k] = -nrm[k];
 	for (k = 0; k < 3; k++)
-		if (nrm[k] == 0)
-			nrm[k] = 0;	/* no -0 */
-	for (i = 0; i < n; i++) {
-		for (d = 0, k = 0; k < 3; k++)
-			d += (P[4 * i + k] - P[k]) * nrm[k];
-		if (fabs(d) > eps)
-			return 0;
-	}
-	return 1;
+		nrm[k] /= len;
+	shape_orient(nrm);
+	return shape_in_plane(P, (size_t)n, nrm, eps);
 }
 
 /* All n weights (4 numbers apart) equal: IGES's "polynomial". */
