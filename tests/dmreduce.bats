@@ -66,6 +66,33 @@ size() {
 	[ "$(grep -c '^cp' "$T/s.dm")" -lt 500 ]
 }
 
+@test "dmreduce -e TOL: every point of the result lies within TOL of the section it replaces (measured by dmeval, not -v)" {
+	# 201 points of each reduced section, each against the 2000 chords
+	# of the original nearest in parameter (a polyline inside the curve
+	# whose chords sag by less than 1e-4 here: a distance to it is at
+	# least the distance to the curve less that)
+	for tol in 0.05 0.2; do
+		"$BIN/dmreduce" -e $tol "$D/face/sections.dm" > "$T/s.dm"
+		"$BIN/dmeval" -n 2001 "$D/face/sections.dm" > "$T/a"
+		"$BIN/dmeval" -n 201 "$T/s.dm" > "$T/b"
+		awk -v tol=$tol 'function seg(px, py, pz, i,   ax, ay, az, dx, dy, dz, t, l) {
+			ax = X[i]; ay = Y[i]; az = Z[i]; dx = X[i + 1] - ax; dy = Y[i + 1] - ay; dz = Z[i + 1] - az
+			l = dx * dx + dy * dy + dz * dz; t = l > 0 ? ((px - ax) * dx + (py - ay) * dy + (pz - az) * dz) / l : 0
+			t = t < 0 ? 0 : t > 1 ? 1 : t
+			return sqrt((px - ax - t * dx)^2 + (py - ay - t * dy)^2 + (pz - az - t * dz)^2) }
+		    FNR == 1 { blank = 0; c = 0; k = 0 } NF == 0 { blank++; next }
+		    { if (blank >= 2) { c++; k = 0 } blank = 0 }
+		    FILENAME == ARGV[1] { X[c, k] = $1; Y[c, k] = $2; Z[c, k] = $3; k++; next }
+		    { best = 1e300
+		      for (j = 10 * k - 20; j < 10 * k + 20; j++) if (j >= 0 && j < 2000) {
+			for (q = 0; q < 2; q++) { X[q] = X[c, j + q]; Y[q] = Y[c, j + q]; Z[q] = Z[c, j + q] }
+			d = seg($1, $2, $3, 0); if (d < best) best = d }
+		      if (best > worst) worst = best; k++ }
+		    END { printf "tol %g: largest distance %.3g over %d sections\n", tol, worst, c + 1
+			exit worst > tol + 1e-4 || c != 19 }' "$T/a" "$T/b" >&3
+	done
+}
+
 @test "dmreduce: knots inserted into a curve go again; -n N of its count is the identity" {
 	"$BIN/dmknot" -i 0.2,0.4,0.45,0.8 "$T/c.dm" > "$T/c10.dm"
 	"$BIN/dmreduce" -e 1e-9 "$T/c10.dm" > "$T/back.dm"
