@@ -3,24 +3,32 @@
 # time, each step a dmsolve of the previous step's output (rest mode, so
 # each drag changes the shape it is given instead of re-fairing it, with an
 # elastic foundation that keeps the edit local).
-#	sh data/ex3.sh [DIR]		(default DIR: out/ex3)
+#	sh ex3.sh [DIR]		(default DIR: ex3, in the current directory)
 # writes DIR/step-NN.dm (the curve after NN drags) and DIR/ex3.dat (the
-# last one sampled, ready to plot).
-set -e
-cd "$(dirname "$0")/.."
-BIN=${BIN:-bin}
-dir=${1:-out/ex3}
-mkdir -p "$dir"
+# last one sampled, ready to plot), and prints the name of ex3.dat.  The
+# data (ex3, ex3-drags) are read from beside this script, the tools from
+# PATH (or BIN when set); on failure DIR is left as it was.
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+tool() { "${BIN:+$BIN/}$@"; }
+dir=${1:-ex3}
 G=${G:-1e4}
-cp data/ex3 "$dir/step-00.dm"
+mkdir -p "$dir"
+tmp=$(mktemp -d "$dir/.ex3.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+trap 'exit 1' HUP INT PIPE TERM
+cp "$here/ex3" "$tmp/step-00.dm"
 i=0
-grep '^drag' data/ex3-drags > "$dir/drags"
+grep '^drag' "$here/ex3-drags" > "$tmp/drags"
 while read -r drag; do
-	prev=$(printf '%s/step-%02d.dm' "$dir" "$i")
+	prev=$(printf '%s/step-%02d.dm' "$tmp" "$i")
 	i=$((i + 1))
-	printf '%s\n' "$drag" > "$dir/drag.dm"
-	"$BIN/dmsolve" -r -g "$G" -c "$dir/drag.dm" "$prev" > "$(printf '%s/step-%02d.dm' "$dir" "$i")"
-done < "$dir/drags"
-rm -f "$dir/drag.dm" "$dir/drags"
-"$BIN/dmeval" -n 400 "$(printf '%s/step-%02d.dm' "$dir" "$i")" > "$dir/ex3.dat"
+	printf '%s\n' "$drag" > "$tmp/drag.dm"
+	tool dmsolve -r -g "$G" -c "$tmp/drag.dm" "$prev" > "$(printf '%s/step-%02d.dm' "$tmp" "$i")"
+done < "$tmp/drags"
+tool dmeval -n 400 "$(printf '%s/step-%02d.dm' "$tmp" "$i")" > "$tmp/ex3.dat"
+rm -f "$tmp/drag.dm" "$tmp/drags"
+for f in "$tmp"/*; do
+	mv -f "$f" "$dir/"
+done
 echo "$dir/ex3.dat"

@@ -230,12 +230,31 @@ setup() {
 }
 
 @test "example 3: the drag pipeline runs and every drag holds on the final curve" {
-	run sh "$D/ex3.sh" "$T/ex3"
+	run env BIN="$BIN" sh "$D/ex3.sh" "$T/ex3"
 	[ "$status" -eq 0 ]
+	[ "$output" = "$T/ex3/ex3.dat" ]
 	n=$(grep -c '^drag' "$D/ex3-drags")
 	last=$(printf '%s/step-%02d.dm' "$T/ex3" "$n")
 	# two pins and every drag, resolved to points at their parameters
 	[ "$(grep -c '^point' "$last")" -eq $((n + 2)) ]
 	constraint_check "$last" 1e-7
 	[ "$(wc -l < "$T/ex3/ex3.dat")" -eq 400 ]
+}
+
+@test "examples 2 and 3: the scripts run from any directory with the tools on PATH, and a failure leaves DIR as it was" {
+	mkdir "$T/elsewhere" && cd "$T/elsewhere"
+	PATH="$BIN:$PATH" sh "$D/ex3.sh" > out
+	[ "$(cat out)" = ex3/ex3.dat ]
+	[ "$(ls -A ex3 | wc -l)" -eq $(($(grep -c '^drag' "$D/ex3-drags") + 2)) ]
+	PATH="$BIN:$PATH" sh "$D/ex2-sweep.sh" sweep > out
+	[ "$(wc -l < out)" -eq 11 ]
+	[ "$(ls -A sweep | wc -l)" -eq 11 ]
+	# a tool that fails: nothing new in the directory, no temporary left
+	mkdir fake && printf '#!/bin/sh\necho "dmsolve: broken" >&2; exit 1\n' > fake/dmsolve && chmod +x fake/dmsolve
+	run env BIN="$T/elsewhere/fake" sh "$D/ex3.sh" failed
+	[ "$status" -ne 0 ]
+	[ -z "$(ls -A failed)" ]
+	run env BIN="$T/elsewhere/fake" sh "$D/ex2-sweep.sh" sweep
+	[ "$status" -ne 0 ]
+	[ "$(ls -A sweep | wc -l)" -eq 11 ]
 }
