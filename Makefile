@@ -19,6 +19,7 @@ PREFIX	= /usr/local
 BINDIR	= $(PREFIX)/bin
 MANDIR	= $(PREFIX)/share/man
 DATADIR	= $(PREFIX)/share/dm
+EXAMPLEDIR = $(DATADIR)/examples
 INSTALL	= install
 B	= build
 BIN	= bin
@@ -91,11 +92,16 @@ install: all
 	$(INSTALL) -m 755 $(TOOLS) $(DESTDIR)$(BINDIR)
 	$(INSTALL) -m 644 man/*.1 $(DESTDIR)$(MANDIR)/man1
 	$(INSTALL) -m 644 man/*.5 $(DESTDIR)$(MANDIR)/man5
+	@set -e; cd data; for f in $$(find . -type f ! -path './figures/*' | sort); do \
+		d='$(DESTDIR)$(EXAMPLEDIR)'/$$(dirname "$$f"); \
+		$(INSTALL) -d "$$d"; $(INSTALL) -m 644 "$$f" "$$d"; \
+	done
 
 uninstall:
 	rm -f $(patsubst $(BIN)/%, $(DESTDIR)$(BINDIR)/%, $(TOOLS))
 	rm -f $(patsubst man/%, $(DESTDIR)$(MANDIR)/man1/%, $(wildcard man/*.1))
 	rm -f $(patsubst man/%, $(DESTDIR)$(MANDIR)/man5/%, $(wildcard man/*.5))
+	rm -rf '$(DESTDIR)$(EXAMPLEDIR)'
 
 # A tarball of what git tracks at HEAD (commit first: the work tree's
 # changes are not in it); make distcheck unpacks it and runs make check

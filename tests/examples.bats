@@ -5,6 +5,8 @@
 # PATH, and the lines after it, up to the next command or the block's end,
 # are what it must print (standard output and standard error together,
 # byte for byte).  A command shown with no output must print nothing.
+# A command goes on over the lines after it that start "> ", as a shell
+# shows a command continued (its PS2).
 # The commands of one page share the directory, so a later one may read
 # what an earlier one wrote.
 
@@ -14,7 +16,7 @@ load bats-helpers
 
 # The pages whose examples are held to this; the others join as their
 # examples are made to run from the bundled data alone.
-PAGES="dmfit dmknot dmloft ibltodm dmibl dmreduce dmiges igestodm dmmesh dmstep steptodm dmwarp"
+PAGES="dmeval dmstiff dmsolve dmrevolve dmextrude dmdxf dmfit dmknot dmloft ibltodm dmibl dmreduce dmiges igestodm dmmesh dmstep steptodm dmwarp"
 
 setup() {
 	: "${BIN:=$BATS_TEST_DIRNAME/../bin}"
@@ -25,14 +27,17 @@ setup() {
 }
 
 # sessions PAGE: the EXAMPLES blocks of man/PAGE.1, mdoc escapes undone,
-# as lines "C<TAB>command", "O<TAB>output line" and "E" at a block's end.
+# as lines "C<TAB>command", "K<TAB>its continuation line", "O<TAB>output
+# line" and "E" at a block's end.
 sessions() {
 	awk '/^\.Sh / { ex = ($2 == "EXAMPLES"); next }
 	    ex && /^\.Bd -literal/ { lit = 1; next }
 	    ex && lit && /^\.Ed/ { lit = 0; print "E"; next }
 	    ex && lit {
 		gsub(/\\e/, "\\"); gsub(/\\&/, ""); gsub(/\\\(en/, "-")
-		if (substr($0, 1, 2) == "$ ") print "C\t" substr($0, 3); else print "O\t" $0
+		if (substr($0, 1, 2) == "$ ") { print "C\t" substr($0, 3); cont = 1 }
+		else if (cont && substr($0, 1, 2) == "> ") print "K\t" substr($0, 3)
+		else { print "O\t" $0; cont = 0 }
 	    }' "$MAN/$1.1"
 }
 
@@ -48,6 +53,10 @@ run_page() {
 			want+="$line"$'\n'
 			continue
 		fi
+		if [ "$kind" = K ]; then
+			cmd+=$'\n'"$line"
+			continue
+		fi
 		if [ -n "$cmd" ]; then
 			got=$(PATH="$BIN:$PATH" sh -c "$cmd" 2>&1; echo x)
 			got=${got%x}
@@ -58,7 +67,7 @@ run_page() {
 			fi
 		fi
 		cmd="" want=""
-		[ "$kind" = C ] && cmd=$line
+		if [ "$kind" = C ]; then cmd=$line; fi
 	done < <(sessions "$1"; echo E)
 	echo "$1: $n commands"
 	[ "$n" -gt 0 ]
@@ -77,4 +86,10 @@ run_page() {
 	[ "$status" -ne 0 ]
 	printf '.Sh EXAMPLES\n.Bd -literal\n$ echo 1\n1\n$ true\n.Ed\n' > "$T/good.1"
 	run_page good
+	# a continued command runs as one, and its output is held to the page
+	printf '.Sh EXAMPLES\n.Bd -literal\n$ echo a |\n> tr a b\nb\n.Ed\n' > "$T/cont.1"
+	run_page cont
+	printf '.Sh EXAMPLES\n.Bd -literal\n$ echo a |\n> tr a b\na\n.Ed\n' > "$T/contbad.1"
+	run run_page contbad
+	[ "$status" -ne 0 ]
 }

@@ -25,3 +25,12 @@ setup() {
 	[ "$status" -eq 0 ]
 	[ -z "$output" ]
 }
+
+@test "no page renders a quotation nested in another (an .Ql list under one .Pq)" {
+	for m in "$ROOT"/man/*.[0-9]; do
+		if mandoc -T utf8 "$m" | col -b | grep -n "‘[^’]*‘"; then
+			echo "$(basename "$m") shows the lines above"
+			return 1
+		fi
+	done
+}
