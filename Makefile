@@ -23,7 +23,7 @@ EXAMPLEDIR = $(DATADIR)/examples
 INSTALL	= install
 B	= build
 BIN	= bin
-VERSION	= 0.2
+VERSION	= $(shell sed -n 's/^#define DM_VERSION "\(.*\)"/\1/p' src/dmversion.h)
 
 LAYER_USES = base:base geom:geom,base model:model,geom,base \
 	ops:ops,model,geom,base io:io,model,geom,base

@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "dmversion.h"
 #include "format.h"
 #include "num.h"
 #include "out.h"
@@ -104,27 +105,88 @@ cli_help(const char *usage)
 	cli_fail(&e);
 }
 
+/* --version: the tool's and the format's, on standard output; exit 0. */
+static void
+version(void)
+{
+	struct dm_err e;
+	int saved;
+
+	printf("%s %s (dm(5) format %d)\n", prog, DM_VERSION, DM_FORMAT);
+	if (fflush(stdout) == 0 && !ferror(stdout))
+		exit(0);
+	saved = errno;
+	dm_errc(&e, DM_ESYSTEM, "<stdout>", 0, "write error: %s", strerror(saved));
+	cli_fail(&e);
+}
+
+/*
+ * --help and --version where an option may stand: the words before the
+ * first operand or "--", each option's argument passed over as optstring
+ * says (getopt(3) itself would take "--help" for the option '-').
+ */
+static void
+long_options(int argc, char *argv[], const char *optstring, const char *usage)
+{
+	const char *a, *o;
+	int i;
+
+	for (i = 1; i < argc && argv[i][0] == '-' && argv[i][1] != '\0'; i++) {
+		a = argv[i];
+		if (strcmp(a, "--help") == 0)
+			cli_help(usage);
+		if (strcmp(a, "--version") == 0)
+			version();
+		if (strcmp(a, "--") == 0)
+			return;
+		for (a++; *a != '\0'; a++) {
+			if ((o = strchr(optstring, *a)) == NULL || o[1] != ':')
+				continue;
+			if (a[1] == '\0')
+				i++;	/* the argument is the next word */
+			break;
+		}
+	}
+}
+
 int
 cli_getopt(int argc, char *argv[], const char *optstring, const char *usage,
     struct cli_io *io)
 {
-	int ch;
+	int ch, i;
 
+	if (optind == 1)
+		long_options(argc, argv, optstring, usage);
+	opterr = 0;	/* said here as PROG: ..., not as getopt says it */
 	while ((ch = getopt(argc, argv, optstring)) != -1) {
 		switch (ch) {
 		case 'o':
+			if (io == NULL)
+				return ch;
 			io->out = optarg;
 			break;
 		case 'h':
 			cli_help(usage);
 			break;
 		case '?':
-			cli_usage(usage, NULL);
+			if (optopt != 0 && strchr(optstring, optopt) != NULL)
+				cli_usage(usage, "-%c needs an argument", optopt);
+			cli_usage(usage, "unknown option -%c", optopt);
 			break;
 		default:
 			return ch;
 		}
 	}
+	if (optind > 1 && strcmp(argv[optind - 1], "--") == 0)
+		i = argc;
+	else
+		for (i = optind + 1; i < argc; i++)
+			if (argv[i][0] == '-' && argv[i][1] != '\0')
+				break;
+	if (i < argc)
+		cli_usage(usage, "%s after %s: options come before FILE", argv[i], argv[optind]);
+	if (io == NULL)
+		return -1;
 	if (argc - optind > 1)
 		cli_usage(usage, "one input file at most");
 	if (argc - optind == 1)

@@ -64,9 +64,14 @@ struct cli_io {
  * getopt(3) for a tool whose SYNOPSIS ends "[-o OUT] [FILE]" and which
  * has -h; optstring names every option, "ho:" too.  Returns the tool's
  * own next option, or -1 after the last, when at most one operand is
- * left (then in io->in).  -o OUT goes to io->out, -h prints the usage
- * and exits 0; an unknown option, a missing argument and a second FILE
- * are usage errors (exit 2).  The caller zeroes io before the first call.
+ * left (then in io->in).  -o OUT goes to io->out, -h and --help print
+ * the usage and exit 0, --version prints "PROG VERSION (dm(5) format
+ * 1)" and exits 0; an unknown option, a missing argument, a second FILE
+ * and an option after FILE (unless after "--") are usage errors (exit
+ * 2).  The caller zeroes io before the first call.  A tool with
+ * operands of its own passes io NULL: then -o is returned as its own and
+ * the operands are left in argv from optind, unchecked but for options
+ * after them.
  */
 int cli_getopt(int argc, char *argv[], const char *optstring, const char *usage,
     struct cli_io *io);

@@ -41,7 +41,7 @@ parse(int argc, char *argv[], struct opts *op)
 {
 	int ch;
 
-	while ((ch = getopt(argc, argv, "M:R:hn:o:v")) != -1) {
+	while ((ch = cli_getopt(argc, argv, "M:R:hn:o:v", usage, NULL)) != -1) {
 		switch (ch) {
 		case 'M':
 			op->memb = optarg;
@@ -49,9 +49,6 @@ parse(int argc, char *argv[], struct opts *op)
 		case 'R':
 			if (cli_double(optarg, &op->R) < 0 || !(op->R > 0))
 				cli_badarg(usage, ch, optarg, "a radius above 0");
-			break;
-		case 'h':
-			cli_help(usage);
 			break;
 		case 'n':
 			if (cli_int(optarg, 1, MAXFRAMES, &op->n) < 0)
@@ -63,8 +60,6 @@ parse(int argc, char *argv[], struct opts *op)
 		case 'v':
 			op->verbose = 1;
 			break;
-		default:
-			cli_usage(usage, NULL);
 		}
 	}
 	if (argc - optind < 2)

@@ -171,3 +171,37 @@ twice() {
 	run --separate-stderr "$BIN/dmeval" -n 05 "$BATS_TEST_DIRNAME/../data/circle.dm"
 	[ "$status" -eq 0 ] && [ "${#lines[@]}" -eq 5 ]
 }
+
+@test "usage: --help is -h, and --version names the tool, the release and the format, for every tool" {
+	v=$(sed -n 's/^#define DM_VERSION "\(.*\)"/\1/p' "$BATS_TEST_DIRNAME/../src/dmversion.h")
+	[ -n "$v" ]
+	for t in $TOOLS; do
+		[ "$("$BIN/$t" --help)" = "$("$BIN/$t" -h)" ]
+		run --separate-stderr "$BIN/$t" --version
+		[ "$status" -eq 0 ] && [ -z "$stderr" ]
+		[ "$output" = "$t $v (dm(5) format 1)" ] || { echo "$t: $output"; false; }
+	done
+	# after other options too, and not when it is an option's argument
+	run "$BIN/dmeval" -n 3 --version
+	[ "$status" -eq 0 ]
+	run -2 "$BIN/dmeval" -t --help
+}
+
+@test "usage: an option after FILE is a usage error that says options come first" {
+	for t in $TOOLS; do
+		run --separate-stderr "$BIN/$t" "$BATS_TEST_DIRNAME/../data/circle.dm" -h
+		[ "$status" -eq 2 ] || { echo "$t: status $status"; false; }
+		[ "${stderr_lines[0]}" = "$t: -h after $BATS_TEST_DIRNAME/../data/circle.dm: options come before FILE" ] ||
+		    { echo "$t: ${stderr_lines[0]}"; false; }
+		[ -z "$output" ]
+	done
+}
+
+@test "usage: an unknown option and a missing argument are said as PROG: ..., for every tool" {
+	for t in $TOOLS; do
+		run --separate-stderr "$BIN/$t" -Z
+		[ "$status" -eq 2 ] && [ "${stderr_lines[0]}" = "$t: unknown option -Z" ] || { echo "$t: ${stderr_lines[0]}"; false; }
+		run --separate-stderr "$BIN/$t" -o
+		[ "$status" -eq 2 ] && [ "${stderr_lines[0]}" = "$t: -o needs an argument" ] || { echo "$t: ${stderr_lines[0]}"; false; }
+	done
+}
