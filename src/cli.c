@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "dmversion.h"
 #include "format.h"
 #include "num.h"
 #include "out.h"
@@ -104,27 +105,88 @@ cli_help(const char *usage)
 	cli_fail(&e);
 }
 
+/* --version: the tool's and the format's, on standard output; exit 0. */
+static void
+version(void)
+{
+	struct dm_err e;
+	int saved;
+
+	printf("%s %s (dm(5) format %d)\n", prog, DM_VERSION, DM_FORMAT);
+	if (fflush(stdout) == 0 && !ferror(stdout))
+		exit(0);
+	saved = errno;
+	dm_errc(&e, DM_ESYSTEM, "<stdout>", 0, "write error: %s", strerror(saved));
+	cli_fail(&e);
+}
+
+/*
+ * --help and --version where an option may stand: the words before the
+ * first operand or "--", each option's argument passed over as optstring
+ * says (getopt(3) itself would take "--help" for the option '-').
+ */
+static void
+long_options(int argc, char *argv[], const char *optstring, const char *usage)
+{
+	const char *a, *o;
+	int i;
+
+	for (i = 1; i < argc && argv[i][0] == '-' && argv[i][1] != '\0'; i++) {
+		a = argv[i];
+		if (strcmp(a, "--help") == 0)
+			cli_help(usage);
+		if (strcmp(a, "--version") == 0)
+			version();
+		if (strcmp(a, "--") == 0)
+			return;
+		for (a++; *a != '\0'; a++) {
+			if ((o = strchr(optstring, *a)) == NULL || o[1] != ':')
+				continue;
+			if (a[1] == '\0')
+				i++;	/* the argument is the next word */
+			break;
+		}
+	}
+}
+
 int
 cli_getopt(int argc, char *argv[], const char *optstring, const char *usage,
     struct cli_io *io)
 {
-	int ch;
+	int ch, i;
 
+	if (optind == 1)
+		long_options(argc, argv, optstring, usage);
+	opterr = 0;	/* said here as PROG: ..., not as getopt says it */
 	while ((ch = getopt(argc, argv, optstring)) != -1) {
 		switch (ch) {
 		case 'o':
+			if (io == NULL)
+				return ch;
 			io->out = optarg;
 			break;
 		case 'h':
 			cli_help(usage);
 			break;
 		case '?':
-			cli_usage(usage, NULL);
+			if (optopt != 0 && strchr(optstring, optopt) != NULL)
+				cli_usage(usage, "-%c needs an argument", optopt);
+			cli_usage(usage, "unknown option -%c", optopt);
 			break;
 		default:
 			return ch;
 		}
 	}
+	if (optind > 1 && strcmp(argv[optind - 1], "--") == 0)
+		i = argc;
+	else
+		for (i = optind + 1; i < argc; i++)
+			if (argv[i][0] == '-' && argv[i][1] != '\0')
+				break;
+	if (i < argc)
+		cli_usage(usage, "%s after %s: options come before FILE", argv[i], argv[optind]);
+	if (io == NULL)
+		return -1;
 	if (argc - optind > 1)
 		cli_usage(usage, "one input file at most");
 	if (argc - optind == 1)
@@ -332,5 +394,105 @@ cli_epoch(long long *t, struct dm_err *e)
 		return dm_errf(e, NULL, 0,
 		    "SOURCE_DATE_EPOCH %.40s: not a whole number of seconds from 0 to %lld",
 		    s, CLI_MAXEPOCH);
+	return 0;
+}
+
+/* The last part of a path. */
+static const char *
+path_base(const char *path)
+{
+	const char *s = strrchr(path, '/');
+
+	return s ? s + 1 : path;
+}
+
+/* What cli_write hands a CAD writer. */
+struct cad_job {
+	cad_writer *fn;
+	const struct dm_doc *doc;
+	const struct cad_opts *opt;
+};
+
+static int
+write_cad(struct dm_out *o, const void *what, struct dm_err *e)
+{
+	const struct cad_job *j = what;
+
+	return j->fn(o, j->doc, j->opt, e);
+}
+
+int
+cli_cad_write(int argc, char *argv[], const char *usage, cad_writer *fn)
+{
+	struct cad_opts opt = { CAD_MM, 0, NULL, NULL };
+	struct cli_io io = { NULL, NULL };
+	struct cad_job j = { fn, NULL, &opt };
+	struct dm_doc doc;
+	struct dm_err e;
+	int ch, u;
+
+	while ((ch = cli_getopt(argc, argv, "U:ho:", usage, &io)) != -1) {
+		if (ch == 'U') {
+			if ((u = cad_unit_parse(optarg)) < 0)
+				cli_badarg(usage, ch, optarg, "mm, cm, m or in");
+			opt.unit = (enum cad_unit)u;
+		}
+	}
+	if (cli_epoch(&opt.date, &e) < 0 || dm_read_path(io.in, &doc, &e) < 0)
+		cli_fail(&e);
+	opt.product = path_base(doc.file);
+	opt.file = io.out && strcmp(io.out, "-") != 0 ? path_base(io.out) : "-";
+	j.doc = &doc;
+	if (cli_write(io.out, write_cad, &j, &e) < 0)
+		cli_fail(&e);
+	dm_doc_free(&doc);
+	return 0;
+}
+
+/* A thing a reader skips: one line on standard error, as a diagnostic. */
+static void
+cad_warn(void *ctx, const char *file, long line, const char *msg)
+{
+	struct dm_err e;
+
+	(void)ctx;
+	e.cls = DM_EINPUT;
+	e.file = file;
+	e.line = line;
+	snprintf(e.msg, sizeof e.msg, "%s", msg);
+	cli_report(&e);
+}
+
+static int
+read_cad(cad_reader *fn, const char *path, struct dm_doc *doc, struct dm_err *e)
+{
+	FILE *f = stdin;
+	const char *name = "<stdin>";
+	int rc;
+
+	if (path != NULL && strcmp(path, "-") != 0) {
+		if ((f = fopen(path, "r")) == NULL)
+			return dm_errc(e, DM_ESYSTEM, path, 0, "cannot open: %s", strerror(errno));
+		name = path;
+	}
+	rc = fn(f, name, doc, cad_warn, NULL, e);
+	if (f != stdin)
+		fclose(f);
+	return rc;
+}
+
+int
+cli_cad_read(int argc, char *argv[], const char *usage, cad_reader *fn)
+{
+	struct cli_io io = { NULL, NULL };
+	struct dm_doc doc;
+	struct dm_err e;
+
+	while (cli_getopt(argc, argv, "ho:", usage, &io) != -1)
+		;
+	if (read_cad(fn, io.in, &doc, &e) < 0 ||
+	    cli_write(io.out, cli_write_doc, &doc, &e) < 0)
+		cli_fail(&e);
+	dm_doc_free(&doc);
 	return 0;
 }

@@ -8,6 +8,7 @@
 #ifndef DM_CLI_H
 #define DM_CLI_H
 
+#include "cad.h"
 #include "doc.h"
 #include "err.h"
 #include "out.h"
@@ -63,9 +64,14 @@ struct cli_io {
  * getopt(3) for a tool whose SYNOPSIS ends "[-o OUT] [FILE]" and which
  * has -h; optstring names every option, "ho:" too.  Returns the tool's
  * own next option, or -1 after the last, when at most one operand is
- * left (then in io->in).  -o OUT goes to io->out, -h prints the usage
- * and exits 0; an unknown option, a missing argument and a second FILE
- * are usage errors (exit 2).  The caller zeroes io before the first call.
+ * left (then in io->in).  -o OUT goes to io->out, -h and --help print
+ * the usage and exit 0, --version prints "PROG VERSION (dm(5) format
+ * 1)" and exits 0; an unknown option, a missing argument, a second FILE
+ * and an option after FILE (unless after "--") are usage errors (exit
+ * 2).  The caller zeroes io before the first call.  A tool with
+ * operands of its own passes io NULL: then -o is returned as its own and
+ * the operands are left in argv from optind, unchecked but for options
+ * after them.
  */
 int cli_getopt(int argc, char *argv[], const char *optstring, const char *usage,
     struct cli_io *io);
@@ -124,5 +130,23 @@ int cli_run(const char *in, const char *out, dm_transform *fn, const void *opts,
  */
 #define CLI_MAXEPOCH 253402300799LL	/* the last second of the year 9999 */
 int cli_epoch(long long *t, struct dm_err *e);
+
+/*
+ * The whole main of a CAD exchange writer (dmiges, dmstep) after
+ * cli_init: "PROG [-U mm|cm|m|in] [-o OUT] [FILE]", the dm(5) stream FILE
+ * written by fn with the date of cli_epoch, the product named after the
+ * input's last path part and the file after the output's ("-" for
+ * standard output).  Returns 0; on any failure it exits as cli_fail or
+ * cli_usage do.
+ */
+int cli_cad_write(int argc, char *argv[], const char *usage, cad_writer *fn);
+
+/*
+ * The whole main of a CAD exchange reader (igestodm, steptodm) after
+ * cli_init: "PROG [-o OUT] [FILE]", FILE read by fn, each thing it skips
+ * reported on standard error as a diagnostic (exit status unchanged), the
+ * result written as a dm(5) stream.  Returns 0, or exits as cli_fail does.
+ */
+int cli_cad_read(int argc, char *argv[], const char *usage, cad_reader *fn);
 
 #endif
