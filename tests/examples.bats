@@ -40,6 +40,31 @@ sessions() {
 	    }' "$MAN/$1.1"
 }
 
+# readme FILE: the sessions of a Markdown file in the same lines: its
+# code blocks (lines indented by 4 spaces, or blank, between others),
+# the indent taken off, trailing blank lines dropped; a block without a
+# "$ " command is text, not a session
+readme() {
+	awk 'function flush(   i, last, cmds) {
+		for (last = n; last > 0 && L[last] == ""; last--)
+			;
+		for (i = 1; i <= last; i++) if (substr(L[i], 1, 2) == "$ ") cmds++
+		if (cmds) {
+			cont = 0
+			for (i = 1; i <= last; i++)
+				if (substr(L[i], 1, 2) == "$ ") { print "C\t" substr(L[i], 3); cont = 1 }
+				else if (cont && substr(L[i], 1, 2) == "> ") print "K\t" substr(L[i], 3)
+				else { print "O\t" L[i]; cont = 0 }
+			print "E"
+		}
+		n = 0
+	    }
+	    /^```/ { fence = !fence; if (n) flush(); next }
+	    !fence && (/^    / || (n && /^$/)) { L[++n] = substr($0, 5); next }
+	    { if (n) flush() }
+	    END { if (n) flush() }' "$1"
+}
+
 # run_page PAGE: run every session of the page; fail at the first command
 # whose output is not what the page shows.
 run_page() {
@@ -67,7 +92,7 @@ run_page() {
 		fi
 		cmd="" want=""
 		if [ "$kind" = C ]; then cmd=$line; fi
-	done < <(sessions "$1"; echo E)
+	done < <(if [ "$1" = README ]; then readme "$MAN/../README.md"; else sessions "$1"; fi; echo E)
 	echo "$1: $n commands"
 	[ "$n" -gt 0 ]
 }
@@ -76,6 +101,10 @@ run_page() {
 	for p in $PAGES; do
 		run_page "$p"
 	done
+}
+
+@test "examples: every command of the README prints what the README shows" {
+	run_page README
 }
 
 @test "examples: a command whose output differs from the page fails the test" {
