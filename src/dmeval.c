@@ -130,8 +130,10 @@ check_params(struct params *pa, const struct dm_doc *doc, struct dm_err *e)
 	return 0;
 }
 
+/* One row; *hint is the span hint of the rows taken in order (basis.h). */
 static void
-curve_row(struct dm_out *o, const struct dm_curve *c, double t, const struct params *pa)
+curve_row(struct dm_out *o, const struct dm_curve *c, double t, int *hint,
+    const struct params *pa)
 {
 	double D[3 * (DM_MAXDEG + 1)];
 
@@ -140,16 +142,16 @@ curve_row(struct dm_out *o, const struct dm_curve *c, double t, const struct par
 		out_char(o, ' ');
 	}
 	if (pa->d == 0)
-		curve_point(c, t, D);
+		curve_point_at(c, t, hint, D);
 	else
-		curve_derivs(c, t, pa->d, D);
+		curve_derivs_at(c, t, pa->d, hint, D);
 	out_nums(o, D, 3 * (pa->d + 1));
 	out_char(o, '\n');
 }
 
 static void
 surface_row(struct dm_out *o, const struct dm_surface *s, double u, double v,
-    const struct params *pa)
+    int hint[2], const struct params *pa)
 {
 	double D[3 * (DM_MAXDEG + 1) * (DM_MAXDEG + 2) / 2];
 
@@ -159,7 +161,10 @@ surface_row(struct dm_out *o, const struct dm_surface *s, double u, double v,
 		out_num(o, v);
 		out_char(o, ' ');
 	}
-	surface_derivs(s, u, v, pa->d, D);
+	if (pa->d == 0)
+		surface_point_at(s, u, v, hint, D);
+	else
+		surface_derivs_at(s, u, v, pa->d, hint, D);
 	out_nums(o, D, 3 * (pa->d + 1) * (pa->d + 2) / 2);
 	out_char(o, '\n');
 }
@@ -180,7 +185,7 @@ static void
 eval_curve(struct dm_out *o, const struct dm_curve *c, const struct params *pa)
 {
 	long i;
-	int k;
+	int k, hint = -1;
 
 	if (pa->np > 0) {
 		for (k = 0; k < pa->np; k++) {
@@ -192,20 +197,20 @@ eval_curve(struct dm_out *o, const struct dm_curve *c, const struct params *pa)
 	}
 	if (pa->nt > 0 || pa->file) {
 		for (k = 0; k < pa->nt; k++)
-			curve_row(o, c, pa->t[k][0], pa);
+			curve_row(o, c, pa->t[k][0], &hint, pa);
 		for (i = 0; pa->file && i < pa->fn[1]; i++)
-			curve_row(o, c, pa->fv[1][i], pa);
+			curve_row(o, c, pa->fv[1][i], &hint, pa);
 		return;
 	}
 	for (i = 0; i < pa->n; i++)
-		curve_row(o, c, lerp_param(curve_tmin(c), curve_tmax(c), i, pa->n), pa);
+		curve_row(o, c, lerp_param(curve_tmin(c), curve_tmax(c), i, pa->n), &hint, pa);
 }
 
 static void
 eval_surface(struct dm_out *o, const struct dm_surface *s, const struct params *pa)
 {
 	long i, j;
-	int k;
+	int k, hint[2] = { -1, -1 };
 
 	if (pa->np > 0) {
 		for (k = 0; k < pa->np; k++) {
@@ -219,9 +224,9 @@ eval_surface(struct dm_out *o, const struct dm_surface *s, const struct params *
 	}
 	if (pa->nt > 0 || pa->file) {
 		for (k = 0; k < pa->nt; k++)
-			surface_row(o, s, pa->t[k][0], pa->t[k][1], pa);
+			surface_row(o, s, pa->t[k][0], pa->t[k][1], hint, pa);
 		for (i = 0; pa->file && i < pa->fn[2]; i++)
-			surface_row(o, s, pa->fv[2][2 * i], pa->fv[2][2 * i + 1], pa);
+			surface_row(o, s, pa->fv[2][2 * i], pa->fv[2][2 * i + 1], hint, pa);
 		return;
 	}
 	for (i = 0; i < pa->nu; i++) {
@@ -229,7 +234,8 @@ eval_surface(struct dm_out *o, const struct dm_surface *s, const struct params *
 		if (i)
 			out_char(o, '\n');
 		for (j = 0; j < pa->nv; j++)
-			surface_row(o, s, u, lerp_param(surface_vmin(s), surface_vmax(s), j, pa->nv), pa);
+			surface_row(o, s, u, lerp_param(surface_vmin(s), surface_vmax(s), j, pa->nv),
+			    hint, pa);
 	}
 }
 
@@ -242,19 +248,14 @@ eval_object(struct dm_out *o, const struct dm_object *ob, const struct params *p
 		eval_surface(o, &ob->surface, pa);
 }
 
-/* No point can overflow (extent_bounded): the dry run below is then not needed. */
-static int
-points_bounded(const struct dm_object *ob)
-{
-	size_t n;
-	const double *P = dm_obj_points(ob, &n);
-
-	return extent_bounded(P, n);
-}
-
 /*
- * Each object is evaluated once dry, before anything is written: a value
- * that overflows (a derivative over a tiny span, a point at 1e308) is
+ * An object whose every evaluated number is proven finite beforehand
+ * (curve_bounded, surface_bounded: bounds from the control points and
+ * the knots, O(n)) is written as it is evaluated, in one pass, and its
+ * first line goes out at once.  Only an object where the bounds prove
+ * nothing (spans so short that 1 / span overflows, coordinates near the
+ * largest double, weights near the least) or the -p points, found by
+ * iteration, are evaluated once dry first: a value that overflows is then
  * reported with the object's line, and standard output stays empty.
  */
 static int
@@ -265,7 +266,8 @@ check_finite(const struct dm_doc *doc, const struct params *pa, struct dm_err *e
 
 	for (i = 0; i < doc->nobj; i++) {
 		const struct dm_object *ob = &doc->obj[i];
-		if (pa->d == 0 && pa->np == 0 && points_bounded(ob))
+		if (pa->np == 0 && (ob->kind == DM_OBJ_CURVE ?
+		    curve_bounded(&ob->curve, pa->d) : surface_bounded(&ob->surface, pa->d)))
 			continue;
 		if (out_open_dry(&dry, e) < 0)
 			return -1;

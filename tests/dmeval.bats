@@ -387,3 +387,24 @@ bad_curve() {
 	expect_bad_input "dmeval: $T/k2.dm:1: " "interior knot 0.1 has" "$BIN/dmeval" "$T/k2.dm"
 	expect_bad_input "dmrevolve: " "angle 360.0001 is outside" "$BIN/dmrevolve" -t 360.0001 "$T/circle.dm"
 }
+
+@test "a value that overflows late (subnormal last spans) writes nothing on stdout, names FILE:LINE" {
+	# the spans near 1e-306 are about 1e-314 long: 1 / span overflows in
+	# A2.2 only for the last parameters of -n 100000; no line may go out
+	printf 'curve sub\ndegree 3\nknots 0 0 0 0 1e-306 1.00000001e-306 1.00000002e-306 1.00000002e-306 1.00000002e-306 1.00000002e-306\ncp 0 0 0\ncp 1 1 0\ncp 2 0 0\ncp 3 1 0\ncp 4 0 0\ncp 5 1 0\nend\n' > "$T/sub.dm"
+	expect_bad_input "dmeval: $T/sub.dm:1: " "not finite" "$BIN/dmeval" -n 100000 "$T/sub.dm"
+	expect_bad_input "dmeval: $T/sub.dm:1: " "not finite" "$BIN/dmeval" -d 2 -n 100000 "$T/sub.dm"
+	# a second object that overflows: the first, fine, is not written either
+	{ cat "$T/circle.dm"; cat "$T/sub.dm"; } > "$T/two.dm"
+	expect_bad_input "dmeval: $T/two.dm:" "not finite" "$BIN/dmeval" -n 100000 "$T/two.dm"
+}
+
+@test "dmeval -n 1000000000 -d 1 | head -1 prints its first line at once (no dry run first)" {
+	# timeout is a hang guard only: a dry run of 10^9 points would take minutes
+	run --separate-stderr timeout 20 sh -c "'$BIN/dmeval' -n 1000000000 -d 1 '$T/circle.dm' | head -1"
+	[ "$status" -eq 0 ]
+	[ "$output" = "1 0 0 0 5.656854249492381 0" ]
+	run --separate-stderr timeout 20 sh -c "'$BIN/dmeval' -n 40000,25000 -d 1 '$T/patch.dm' | head -1"
+	[ "$status" -eq 0 ]
+	[ "$output" = "0 0 0 1 0 0 0 1 0" ]
+}

@@ -2,6 +2,7 @@
  * basis.c - knot vectors and B-spline basis functions (The NURBS Book,
  * A2.1 FindSpan, A2.2 BasisFuns, A2.3 DersBasisFuns).
  */
+#include <float.h>
 #include <math.h>
 
 #include "basis.h"
@@ -103,6 +104,24 @@ find_span(int n, int p, double u, const double *U)
 	return lo;
 }
 
+int
+find_span_hint(int n, int p, double u, const double *U, int *hint)
+{
+	int s = *hint;
+
+	/*
+	 * U[s] <= u < U[s+1] names one span only (the knots do not
+	 * decrease), the one the binary search finds; at or before U[p] it
+	 * is also find_span's first non-empty span.  u at or past U[n], or
+	 * nan, passes neither test and takes find_span's own ends.
+	 */
+	if (s >= p && s < n && U[s] <= u && u < U[s + 1])
+		return s;
+	if (s >= p && s < n - 1 && U[s + 1] <= u && u < U[s + 2])
+		return *hint = s + 1;
+	return *hint = find_span(n, p, u, U);
+}
+
 void
 basis_funs(int s, double u, int p, const double *U, double *N)
 {
@@ -184,4 +203,35 @@ basis_ders(int s, double u, int p, int nd, const double *U, double *ders)
 	for (k = kmax + 1; k <= nd; k++)
 		for (j = 0; j <= p; j++)
 			ders[k * (p + 1) + j] = 0.0;
+}
+
+/*
+ * The bound of basis_bounds.  Every divisor of A2.2 and A2.3 is a sum
+ * right + left = U[s+r+1] - U[s+r+1-j] over j >= 1 consecutive knot
+ * intervals, the span s among them, each term rounded once: at least
+ * h (1 - 2^-52) > h / 2, h the shortest non-empty span of the domain.
+ * The basis values of every degree lie in [0, 1] up to rounding (so
+ * below 2), a quotient of A2.2 below 2 / (h / 2) = 4 / h; A2.3's a[k]
+ * grow by at most 2 / (h / 2) an order, |a[k]| <= (4 / h)^k, and the k-th
+ * derivative sums k + 1 products a ndu before the factor p! / (p - k)!
+ * <= p^k: |N^(k)| <= 2 (k + 1) (4 p / h)^k, which bounds the values
+ * on the way too.  Each bound is doubled once more for the rounding of
+ * this computation itself.
+ */
+void
+basis_bounds(int n, int p, int nd, const double *U, double *B)
+{
+	double h = INFINITY, lim = DBL_MAX / 64;
+	int s, k, ok;
+
+	for (s = p; s < n; s++)
+		if (U[s] < U[s + 1])
+			h = fmin(h, U[s + 1] - U[s]);
+	ok = 4 / h <= lim;
+	B[0] = ok ? 4 : INFINITY;
+	for (k = 1; k <= nd; k++) {
+		B[k] = k > p ? 0 : 4 * (k + 1) * pow(4 * p / h, k);
+		if (!ok || !(B[k] <= lim))
+			B[k] = INFINITY;
+	}
 }

@@ -35,6 +35,16 @@ double binomial(int n, int k);
  */
 int find_span(int n, int p, double u, const double *U);
 
+/*
+ * find_span for samples taken in order: *hint, the span a call returned
+ * before (any value the first time), and the span after it are tried
+ * before the binary search, and *hint is set to the span returned.  The
+ * same span as find_span for every u and every hint; O(1) when u is in
+ * the hinted span or the next, O(log n) else.  The hint is the caller's
+ * (no state is kept here): evaluations of several curves may interleave.
+ */
+int find_span_hint(int n, int p, double u, const double *U, int *hint);
+
 /* A2.2: the p + 1 non-zero basis functions N[s-p..s] at u in span s. */
 void basis_funs(int s, double u, int p, const double *U, double *N);
 
@@ -43,5 +53,16 @@ void basis_funs(int s, double u, int p, const double *U, double *N);
  * k = 0..nd.  Orders above p are zero.  nd <= DM_MAXDEG.
  */
 void basis_ders(int s, double u, int p, int nd, const double *U, double *ders);
+
+/*
+ * Bounds on A2.2 and A2.3 over the whole domain of the knots U of n
+ * functions of degree p: B[k], k = 0..nd, is at least |N^(k)_j(u)| for
+ * every u in [U[p], U[n]] and every j, and at least every value computed
+ * on the way to it for k >= 1; those of order 0 are below DBL_MAX / 64.
+ * B[k] is inf when no such bound below DBL_MAX / 64 is found (a span so
+ * short that 1 / span overflows): then nothing is proven, not that a
+ * value overflows.  Orders above p are zero (B[k] = 0).  O(n + nd).
+ */
+void basis_bounds(int n, int p, int nd, const double *U, double *B);
 
 #endif

@@ -2,6 +2,8 @@
  * curve.c - B-spline and NURBS curve evaluation (The NURBS Book A3.1,
  * A3.2 CurveDerivsAlg1, A4.1, A4.2 RatCurveDerivs).
  */
+#include <float.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -75,18 +77,16 @@ clamp_domain(const struct dm_curve *c, double t)
 	return t;
 }
 
-void
-curve_point(const struct dm_curve *c, double t, double out[3])
+/* C(t) in span s (A3.1, or A4.1 in homogeneous coordinates w x, w y, w z, w). */
+static void
+point_in_span(const struct dm_curve *c, int s, double t, double out[3])
 {
 	double N[DM_MAXDEG + 1], h[4] = { 0, 0, 0, 0 };
 	const double *P;
-	int s, j, p = c->p;
+	int j, p = c->p;
 
-	t = clamp_domain(c, t);
-	s = find_span(c->n, p, t, c->U);
 	basis_funs(s, t, p, c->U, N);
 	P = c->P + 4 * (s - p);
-	/* A3.1, or A4.1 in homogeneous coordinates (w x, w y, w z, w). */
 	for (j = 0; j <= p; j++, P += 4) {
 		double nw = N[j] * P[3];
 		h[0] += nw * P[0];
@@ -103,6 +103,20 @@ curve_point(const struct dm_curve *c, double t, double out[3])
 		out[1] = h[1];
 		out[2] = h[2];
 	}
+}
+
+void
+curve_point(const struct dm_curve *c, double t, double out[3])
+{
+	t = clamp_domain(c, t);
+	point_in_span(c, find_span(c->n, c->p, t, c->U), t, out);
+}
+
+void
+curve_point_at(const struct dm_curve *c, double t, int *hint, double out[3])
+{
+	t = clamp_domain(c, t);
+	point_in_span(c, find_span_hint(c->n, c->p, t, c->U, hint), t, out);
 }
 
 double
@@ -126,6 +140,13 @@ curve_derivs(const struct dm_curve *c, double t, int d, double *out)
 {
 	t = clamp_domain(c, t);
 	curve_derivs_in_span(c, find_span(c->n, c->p, t, c->U), t, d, out);
+}
+
+void
+curve_derivs_at(const struct dm_curve *c, double t, int d, int *hint, double *out)
+{
+	t = clamp_domain(c, t);
+	curve_derivs_in_span(c, find_span_hint(c->n, c->p, t, c->U, hint), t, d, out);
 }
 
 void
@@ -168,4 +189,63 @@ curve_derivs_in_span(const struct dm_curve *c, int s, double t, int d, double *o
 		for (j = 0; j < 3; j++)
 			out[3 * k + j] = v[j] / A[3];
 	}
+}
+
+/*
+ * The extremes of n control points P (x y z w each): the largest |x|,
+ * |y|, |z| and w, the least w.  0 when every one is within lim and the
+ * least weight is a normal double with room (so that N w keeps its
+ * precision), -1 else (nan included).
+ */
+int
+points_limits(const double *P, size_t n, double lim, double *maxp, double *maxw,
+    double *minw)
+{
+	size_t i;
+	int k;
+
+	*maxp = *maxw = 0;
+	*minw = INFINITY;
+	for (i = 0; i < n; i++, P += 4) {
+		for (k = 0; k < 3; k++)
+			*maxp = fmax(*maxp, fabs(P[k]));
+		*maxw = fmax(*maxw, P[3]);
+		*minw = fmin(*minw, P[3]);
+	}
+	return *maxp <= lim && *maxw <= lim && *minw >= 1024 * DBL_MIN ? 0 : -1;
+}
+
+int
+curve_bounded(const struct dm_curve *c, int d)
+{
+	double B[DM_MAXDEG + 1], A[DM_MAXDEG + 1], W[DM_MAXDEG + 1], C[DM_MAXDEG + 1];
+	double maxp, maxw, minw, lim = DBL_MAX / 64;
+	int k, i, p = c->p;
+
+	if (points_limits(c->P, (size_t)c->n, lim, &maxp, &maxw, &minw) < 0)
+		return 0;
+	basis_bounds(c->n, p, d, c->U, B);
+	/* A3.2's sums of p + 1 terms N w P and N w, doubled for rounding */
+	for (k = 0; k <= d; k++) {
+		W[k] = 2 * (p + 1) * B[k] * maxw;
+		A[k] = W[k] * maxp;
+		if (!(W[k] <= lim && A[k] <= lim))
+			return 0;
+	}
+	if (!c->rational)
+		return 1;
+	/*
+	 * A4.2: w(t) = sum N w >= minw (1 - (p + 1) 2^-53) > minw / 2, the
+	 * basis being non-negative and a partition of unity; C^(k) then
+	 * at most (|A^(k)| + sum binom(k, i) |w^(i)| |C^(k-i)|) / (minw / 2).
+	 */
+	for (k = 0; k <= d; k++) {
+		double v = A[k];
+		for (i = 1; i <= k; i++)
+			v += 2 * binomial(k, i) * W[i] * C[k - i];
+		C[k] = 4 * v / minw;
+		if (!(v <= lim && C[k] <= lim))
+			return 0;
+	}
+	return 1;
 }

@@ -52,6 +52,16 @@ double curve_tmax(const struct dm_curve *c);
 void curve_point(const struct dm_curve *c, double t, double out[3]);
 
 /*
+ * curve_point and curve_derivs for parameters taken in order: *hint is
+ * the caller's span hint (find_span_hint, basis.h; any int the first
+ * time, then left to these calls).  The same values as without the hint;
+ * O(p^2) per call while t stays in the hinted span or the next, instead
+ * of O(p^2 + log n).
+ */
+void curve_point_at(const struct dm_curve *c, double t, int *hint, double out[3]);
+void curve_derivs_at(const struct dm_curve *c, double t, int d, int *hint, double *out);
+
+/*
  * C and its derivatives up to order d (d <= DM_MAXDEG): out[3*k .. 3*k+2]
  * is the k-th derivative.  A3.2 for non-rational, A4.2 for rational curves.
  * No allocation.
@@ -67,5 +77,23 @@ void curve_derivs_in_span(const struct dm_curve *c, int s, double t, int d, doub
 
 /* The weight function w(t) = sum N_i(t) w_i (1 for a non-rational curve). */
 double curve_weight(const struct dm_curve *c, double t);
+
+/*
+ * Whether curve_point (d = 0) and curve_derivs up to order d are proven
+ * finite at every t: 1 when the control points, the weights and the
+ * basis bounds (basis_bounds, basis.h) bound every value those compute
+ * below DBL_MAX / 64, 0 when they do not prove it (a value may still be
+ * finite).  Lets a writer stream its output with no dry run.  O(n + d^2).
+ */
+int curve_bounded(const struct dm_curve *c, int d);
+
+/*
+ * For curve_bounded and surface_bounded: the largest |coordinate| (maxp)
+ * and weight (maxw), the least weight (minw) of n points x y z w; 0 when
+ * maxp and maxw are at most lim and minw at least 1024 DBL_MIN, -1 else.
+ * O(n).
+ */
+int points_limits(const double *P, size_t n, double lim, double *maxp, double *maxw,
+    double *minw);
 
 #endif

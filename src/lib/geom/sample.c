@@ -105,6 +105,7 @@ struct walk {
 	int mindepth, maxdepth;
 	const double *U;	/* the knots of the parameter that varies */
 	int n, p;
+	int *hint;		/* span hints in u and v: the walk goes in order */
 };
 
 static void
@@ -124,11 +125,11 @@ point(const struct walk *w, double t, double *x)
 	double p[3];
 
 	if (f->c != NULL)
-		curve_point(f->c, t, p);
+		curve_point_at(f->c, t, w->hint, p);
 	else if (f->vary_v)
-		surface_point(f->s, f->fixed, t, p);
+		surface_point_at(f->s, f->fixed, t, w->hint, p);
 	else
-		surface_point(f->s, t, f->fixed, p);
+		surface_point_at(f->s, t, f->fixed, w->hint, p);
 	map(w, p, x);
 }
 
@@ -266,7 +267,8 @@ int
 sample_walk(const struct sample_src *f, const struct sample_opts *o,
     sample_emit *emit, void *ctx)
 {
-	struct walk w = { f, o, emit, ctx, o->mindepth, o->maxdepth, NULL, 0, 0 };
+	int hint[2] = { -1, -1 };
+	struct walk w = { f, o, emit, ctx, o->mindepth, o->maxdepth, NULL, 0, 0, hint };
 	double a[3], b[3], e[3], ta, tb, te;
 	long j;
 	int i, next, rc;

@@ -2,6 +2,7 @@
  * surface.c - tensor-product B-spline and NURBS surfaces (The NURBS Book
  * A3.5, A3.6 SurfaceDerivsAlg1, A4.3, A4.4 RatSurfaceDerivs).
  */
+#include <float.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -52,26 +53,93 @@ clamp(double x, double lo, double hi)
 	return x < lo ? lo : x > hi ? hi : x;
 }
 
+/*
+ * S(u, v) in the spans su, sv (A3.5, A4.3): the sums of surface_derivs at
+ * order 0 in the same order, so the same doubles, without A2.3's
+ * derivative tables.
+ */
+static void
+point_in_spans(const struct dm_surface *s, int su, int sv, double u, double v,
+    double out[3])
+{
+	double Nu[DM_MAXDEG + 1], Nv[DM_MAXDEG + 1], tmp[(DM_MAXDEG + 1) * 4];
+	double a[4] = { 0, 0, 0, 0 };
+	int r, c, j, p = s->p, q = s->q;
+
+	basis_funs(su, u, p, s->U, Nu);
+	basis_funs(sv, v, q, s->V, Nv);
+	for (c = 0; c <= q; c++) {
+		double *t = tmp + 4 * c;
+		t[0] = t[1] = t[2] = t[3] = 0;
+		for (r = 0; r <= p; r++) {
+			const double *P = s->P + 4 * ((size_t)(su - p + r) * s->nv + (sv - q + c));
+			double nw = Nu[r] * P[3];
+			t[0] += nw * P[0];
+			t[1] += nw * P[1];
+			t[2] += nw * P[2];
+			t[3] += nw;
+		}
+	}
+	for (c = 0; c <= q; c++)
+		for (j = 0; j < 4; j++)
+			a[j] += Nv[c] * tmp[4 * c + j];
+	for (j = 0; j < 3; j++)
+		out[j] = s->rational ? a[j] / a[3] : a[j];
+}
+
 void
 surface_point(const struct dm_surface *s, double u, double v, double out[3])
 {
-	surface_derivs(s, u, v, 0, out);
+	u = clamp(u, s->U[s->p], s->U[s->nu]);
+	v = clamp(v, s->V[s->q], s->V[s->nv]);
+	point_in_spans(s, find_span(s->nu, s->p, u, s->U),
+	    find_span(s->nv, s->q, v, s->V), u, v, out);
+}
+
+void
+surface_point_at(const struct dm_surface *s, double u, double v, int hint[2],
+    double out[3])
+{
+	u = clamp(u, s->U[s->p], s->U[s->nu]);
+	v = clamp(v, s->V[s->q], s->V[s->nv]);
+	point_in_spans(s, find_span_hint(s->nu, s->p, u, s->U, &hint[0]),
+	    find_span_hint(s->nv, s->q, v, s->V, &hint[1]), u, v, out);
 }
 
 #define IDX(k, l) (((k) + (l)) * ((k) + (l) + 1) / 2 + (l))
 
+static void derivs_in_spans(const struct dm_surface *s, int su, int sv,
+    double u, double v, int d, double *out);
+
 void
 surface_derivs(const struct dm_surface *s, double u, double v, int d, double *out)
+{
+	u = clamp(u, s->U[s->p], s->U[s->nu]);
+	v = clamp(v, s->V[s->q], s->V[s->nv]);
+	derivs_in_spans(s, find_span(s->nu, s->p, u, s->U),
+	    find_span(s->nv, s->q, v, s->V), u, v, d, out);
+}
+
+void
+surface_derivs_at(const struct dm_surface *s, double u, double v, int d,
+    int hint[2], double *out)
+{
+	u = clamp(u, s->U[s->p], s->U[s->nu]);
+	v = clamp(v, s->V[s->q], s->V[s->nv]);
+	derivs_in_spans(s, find_span_hint(s->nu, s->p, u, s->U, &hint[0]),
+	    find_span_hint(s->nv, s->q, v, s->V, &hint[1]), u, v, d, out);
+}
+
+/* A3.6 and A4.4 in the spans su, sv. */
+static void
+derivs_in_spans(const struct dm_surface *s, int su, int sv, double u, double v,
+    int d, double *out)
 {
 	double Nu[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)], Nv[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)];
 	double A[(DM_MAXDEG + 1) * (DM_MAXDEG + 2) / 2 * 4];	/* homogeneous SKL */
 	double tmp[(DM_MAXDEG + 1) * 4];
-	int su, sv, k, l, r, c, j, i, p = s->p, q = s->q;
+	int k, l, r, c, j, i, p = s->p, q = s->q;
 
-	u = clamp(u, s->U[p], s->U[s->nu]);
-	v = clamp(v, s->V[q], s->V[s->nv]);
-	su = find_span(s->nu, p, u, s->U);
-	sv = find_span(s->nv, q, v, s->V);
 	basis_ders(su, u, p, d, s->U, Nu);
 	basis_ders(sv, v, q, d, s->V, Nv);
 	/* A3.6: SKL[k][l] = sum_r N^(k)_r(u) sum_c N^(l)_c(v) P_rc, in 4D */
@@ -134,4 +202,53 @@ surface_derivs(const struct dm_surface *s, double u, double v, int d, double *ou
 				out[3 * IDX(k, l) + c] = v3[c] / A[3];
 		}
 	}
+}
+
+/*
+ * As curve_bounded, over the tensor product: A3.6's inner sums of p + 1
+ * terms (tmp) and outer sums of q + 1, then A4.4 (eq. 4.20) with w(u, v)
+ * > minw / 2.  Every bound is doubled for the rounding of its sum.
+ */
+int
+surface_bounded(const struct dm_surface *s, int d)
+{
+	double Bu[DM_MAXDEG + 1], Bv[DM_MAXDEG + 1];
+	double W[(DM_MAXDEG + 1) * (DM_MAXDEG + 2) / 2], A[(DM_MAXDEG + 1) * (DM_MAXDEG + 2) / 2];
+	double C[(DM_MAXDEG + 1) * (DM_MAXDEG + 2) / 2];
+	double maxp, maxw, minw, lim = DBL_MAX / 64;
+	int k, l, i, j, p = s->p, q = s->q;
+
+	if (points_limits(s->P, (size_t)s->nu * (size_t)s->nv, lim, &maxp, &maxw, &minw) < 0)
+		return 0;
+	basis_bounds(s->nu, p, d, s->U, Bu);
+	basis_bounds(s->nv, q, d, s->V, Bv);
+	for (k = 0; k <= d; k++) {
+		double t = 2 * (p + 1) * Bu[k] * maxw;
+		if (!(t <= lim && t * maxp <= lim))
+			return 0;
+		for (l = 0; l <= d - k; l++) {
+			W[IDX(k, l)] = 2 * (q + 1) * Bv[l] * t;
+			A[IDX(k, l)] = W[IDX(k, l)] * maxp;
+			if (!(W[IDX(k, l)] <= lim && A[IDX(k, l)] <= lim))
+				return 0;
+		}
+	}
+	if (!s->rational)
+		return 1;
+	for (k = 0; k <= d; k++)
+		for (l = 0; l <= d - k; l++) {
+			double v = A[IDX(k, l)];
+			for (j = 1; j <= l; j++)
+				v += 2 * binomial(l, j) * W[IDX(0, j)] * C[IDX(k, l - j)];
+			for (i = 1; i <= k; i++) {
+				double v2 = W[IDX(i, 0)] * C[IDX(k - i, l)];
+				for (j = 1; j <= l; j++)
+					v2 += 2 * binomial(l, j) * W[IDX(i, j)] * C[IDX(k - i, l - j)];
+				v += 4 * binomial(k, i) * v2;
+			}
+			C[IDX(k, l)] = 4 * v / minw;
+			if (!(v <= lim && C[IDX(k, l)] <= lim))
+				return 0;
+		}
+	return 1;
 }

@@ -39,4 +39,21 @@ void surface_point(const struct dm_surface *s, double u, double v, double out[3]
  */
 void surface_derivs(const struct dm_surface *s, double u, double v, int d, double *out);
 
+/*
+ * surface_point and surface_derivs for parameters taken in order: hint[0]
+ * and hint[1] are the caller's span hints in u and v (find_span_hint,
+ * basis.h; any ints the first time).  The same values as without them.
+ */
+void surface_point_at(const struct dm_surface *s, double u, double v, int hint[2],
+    double out[3]);
+void surface_derivs_at(const struct dm_surface *s, double u, double v, int d,
+    int hint[2], double *out);
+
+/*
+ * Whether surface_point (d = 0) and surface_derivs up to total order d
+ * are proven finite at every (u, v): as curve_bounded (curve.h).
+ * O(nu nv + d^4).
+ */
+int surface_bounded(const struct dm_surface *s, int d);
+
 #endif
