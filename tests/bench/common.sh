@@ -13,3 +13,12 @@ best() {
 	done
 	echo "$b"
 }
+# cpu CMD...: the CPU seconds (user + system) of one run of CMD, output to
+# /dev/null; on a shared machine steadier than wall time.
+cpu() {
+	/usr/bin/time -f "%U %S" -o "${tmp:-/tmp}/.cpu.$$" "$@" > /dev/null
+	awk '{ printf "%.3f\n", $1 + $2 }' "${tmp:-/tmp}/.cpu.$$"
+	rm -f "${tmp:-/tmp}/.cpu.$$"
+}
+# median: the median of the numbers on standard input, one a line.
+median() { sort -n | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }

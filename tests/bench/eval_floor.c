@@ -3,7 +3,7 @@
  * parameters evaluated in process (nanoseconds per point, with the span
  * hint dmeval uses and with a binary search per point), then the same
  * numbers printed with dmeval's printer (src/lib/io/out.c) to standard
- * output.  The printing alone is the floor: dmeval's whole process is
+ * output, all in CPU time.  The printing alone is the floor: dmeval's whole process is
  * measured against it by tests/bench/floor.sh.  Prints on standard error
  * "eval_ns_hint eval_ns_search print_seconds".
  */
@@ -19,7 +19,7 @@ now(void)
 {
 	struct timespec ts;
 
-	clock_gettime(CLOCK_MONOTONIC, &ts);
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);	/* CPU time: the machine may be shared */
 	return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
@@ -40,7 +40,7 @@ main(int argc, char **argv)
 	struct dm_err e;
 	struct dm_out o;
 	const struct dm_curve *c;
-	double *D, a, b, t0, t1, t2, t3, sum = 0;
+	double *D, a, b, t0, t_hint, t_search, t_print, sum = 0;
 	long n, i;
 	int d, w, hint = -1;
 
@@ -61,16 +61,18 @@ main(int argc, char **argv)
 	w = 3 * (d + 1);
 	if ((D = malloc(sizeof *D * (size_t)w * (size_t)n)) == NULL)
 		return 1;
-	memset(D, 0, sizeof *D * (size_t)w * (size_t)n);	/* fresh pages outside the clock */
+	/* in process, into one row (as dmeval does), with the hint, then without */
 	t0 = now();
 	for (i = 0; i < n; i++) {
-		double t = param(a, b, i, n);
+		double t = param(a, b, i, n), x[3 * 25];
 		if (d == 0)
-			curve_point_at(c, t, &hint, D + w * i);
+			curve_point_at(c, t, &hint, x);
 		else
-			curve_derivs_at(c, t, d, &hint, D + w * i);
+			curve_derivs_at(c, t, d, &hint, x);
+		sum += x[0];
 	}
-	t1 = now();
+	t_hint = now() - t0;
+	t0 = now();
 	for (i = 0; i < n; i++) {
 		double t = param(a, b, i, n), x[3 * 25];
 		if (d == 0)
@@ -79,7 +81,16 @@ main(int argc, char **argv)
 			curve_derivs(c, t, d, x);
 		sum += x[0];
 	}
-	t2 = now();
+	t_search = now() - t0;
+	/* the numbers to print, computed outside the clock */
+	for (i = 0; i < n; i++) {
+		double t = param(a, b, i, n);
+		if (d == 0)
+			curve_point_at(c, t, &hint, D + w * i);
+		else
+			curve_derivs_at(c, t, d, &hint, D + w * i);
+	}
+	t0 = now();
 	if (out_open(&o, NULL, &e) < 0)
 		return 1;
 	for (i = 0; i < n; i++) {
@@ -88,9 +99,9 @@ main(int argc, char **argv)
 	}
 	if (out_close(&o, 1, &e) < 0)
 		return 1;
-	t3 = now();
-	fprintf(stderr, "%.2f %.2f %.6f%s\n", (t1 - t0) / n * 1e9,
-	    (t2 - t1) / n * 1e9, t3 - t2, sum == 12345.678 ? " " : "");
+	t_print = now() - t0;
+	fprintf(stderr, "%.2f %.2f %.6f%s\n", t_hint / n * 1e9, t_search / n * 1e9,
+	    t_print, sum == 12345.678 ? " " : "");
 	free(D);
 	dm_doc_free(&doc);
 	return 0;

@@ -4,9 +4,10 @@
 # with the same printer (src/lib/io/out.c) once computed.  Curves of 10,
 # 1,000 and 10^5 control points, B-spline and NURBS, -d 0 and -d 2; the
 # in-process evaluation per point (with the span hint, and with a binary
-# search per point) from eval_floor too, and SISL's s1227 beside it when
-# libsisl-dev is installed.  The machine may be shared: runs are
-# interleaved (dmeval, floor, dmeval, ...) and the medians of 5 reported.
+# search per point) from eval_floor too, and SISL's s1221 beside it when
+# libsisl-dev is installed.  CPU seconds (user + system); the machine may
+# be shared: runs are interleaved (dmeval, floor, dmeval, ...) and the
+# medians of 5 reported.
 set -e
 cd "$(dirname "$0")/../.."
 tmp=${TMPDIR:-/tmp}/dm-bench-floor.$$
@@ -16,13 +17,12 @@ CC="cc -std=c11 -O2 $(make -s print-toolcpp)"
 $CC -o "$tmp/eval_floor" tests/bench/eval_floor.c build/libdm.a -lm
 sisl=""
 if [ -e /usr/include/sisl.h ] && $CC -o "$tmp/sisl_eval" tests/bench/sisl_eval.c \
-    -lsisl -lm 2>/dev/null; then
+    build/libdm.a -lsisl -lm 2>/dev/null; then
 	sisl=$tmp/sisl_eval
 fi
 R=${DM_BENCH_REPEATS:-5}
 N=${DM_BENCH_N:-1000000}
-now() { date +%s.%N; }
-median() { sort -n | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
+. tests/bench/common.sh
 curve() {	# curve N RATIONAL: a cubic of N control points
 	awk -v n=$1 -v r=$2 'BEGIN { print "curve bench"; print "degree 3";
 		for (i = 0; i < n; i++)
@@ -38,13 +38,12 @@ for ncp in 10 1000 100000; do
 		for d in 0 2; do
 			: > "$tmp/dm"; : > "$tmp/fl"; : > "$tmp/ns"; : > "$tmp/bs"; : > "$tmp/si"
 			for r in $(seq $R); do
-				t0=$(now); bin/dmeval -d $d -n $N "$tmp/c.dm" > /dev/null; t1=$(now)
-				echo "$t0 $t1" | awk '{ print $2 - $1 }' >> "$tmp/dm"
+				cpu bin/dmeval -d $d -n $N "$tmp/c.dm" >> "$tmp/dm"
 				"$tmp/eval_floor" $d $N "$tmp/c.dm" 2> "$tmp/f" > /dev/null
 				awk '{ print $1 > "'"$tmp/ns"'"; print $2 > "'"$tmp/bs"'"; print $3 }' "$tmp/f" >> "$tmp/fl"
 				cat "$tmp/ns" >> "$tmp/ns.all"; cat "$tmp/bs" >> "$tmp/bs.all"
-				if [ -n "$sisl" ] && [ $d = 0 ]; then
-					"$sisl" $N "$tmp/c.dm" >> "$tmp/si"
+				if [ -n "$sisl" ]; then
+					"$sisl" $d $N "$tmp/c.dm" >> "$tmp/si"
 				fi
 			done
 			fl=$(median < "$tmp/fl"); dm=$(median < "$tmp/dm")
@@ -61,4 +60,4 @@ for ncp in 10 1000 100000; do
 done
 echo "ratio: dmeval's whole process over the floor (target at most 1.3);"
 echo "ns/pt: in-process evaluation per point with the span hint; search: with"
-echo "a binary search per point; SISL: s1227 per point (-d 0 only)."
+echo "a binary search per point; SISL: s1221 per point with its knot hint."

@@ -682,10 +682,19 @@ num_text(double x)
 int
 num_format_real(char *buf, double x)
 {
-	int n = num_format(buf, x);
-	char *e = strchr(buf, 'e');
+	int n = num_format(buf, x), i, point = 0;
+	char *e = NULL;
 
-	if (strchr(buf, '.') == NULL) {
+	/* one look over the few characters, where two strchr cost more */
+	for (i = 0; i < n; i++) {
+		if (buf[i] == '.')
+			point = 1;
+		else if (buf[i] == 'e') {
+			e = buf + i;
+			break;
+		}
+	}
+	if (!point) {
 		if (e == NULL)
 			e = buf + n;
 		memmove(e + 1, e, (size_t)(buf + n - e) + 1);
@@ -694,5 +703,23 @@ num_format_real(char *buf, double x)
 	}
 	if (e != NULL && *e == 'e')
 		*e = 'E';
+	return n;
+}
+
+int
+num_format_long(char *buf, long v)
+{
+	char tmp[NUM_MAXLONG], *q = tmp + sizeof tmp;
+	unsigned long u = v < 0 ? 0ul - (unsigned long)v : (unsigned long)v;
+	int n;
+
+	do
+		*--q = (char)('0' + u % 10);
+	while ((u /= 10) != 0);
+	if (v < 0)
+		*--q = '-';
+	n = (int)(tmp + sizeof tmp - q);
+	memcpy(buf, q, (size_t)n);
+	buf[n] = '\0';
 	return n;
 }

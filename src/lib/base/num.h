@@ -47,6 +47,14 @@ struct num_buf num_text(double x);
  */
 int num_format_real(char *buf, double x);
 
+/*
+ * v in decimal as printf's "%ld" writes it, NUL-terminated, without
+ * printf (whose format parsing costs more than the digits): buf has room
+ * for NUM_MAXLONG bytes; returns the length.  O(digits).
+ */
+#define NUM_MAXLONG 24
+int num_format_long(char *buf, long v);
+
 enum { NUM_OK = 0, NUM_SYNTAX = -1, NUM_RANGE = -2 };
 
 /*

@@ -392,13 +392,26 @@ struct w {
 	unsigned long seed;	/* $HANDSEED, from the counting pass */
 };
 
+/*
+ * A group code as printf("%3d\n") writes it, without printf: a DXF file
+ * is half group codes, and printf's parsing of its format was a third of
+ * dmdxf's time.
+ */
 static void
 g_code(struct w *w, int code)
 {
-	char buf[16];
+	char buf[16], *q = buf + sizeof buf;
+	unsigned v = code < 0 ? 0u - (unsigned)code : (unsigned)code;
 
-	snprintf(buf, sizeof buf, "%3d\n", code);
-	out_str(w->o, buf);
+	*--q = '\n';
+	do
+		*--q = (char)('0' + v % 10);
+	while ((v /= 10) != 0);
+	if (code < 0)
+		*--q = '-';
+	while (buf + sizeof buf - q < 4)
+		*--q = ' ';
+	out_bytes(w->o, q, (size_t)(buf + sizeof buf - q));
 }
 
 static void
@@ -434,12 +447,16 @@ g_num(struct w *w, int code, double x)
 static void
 g_hex(struct w *w, int code, unsigned long h)
 {
-	char buf[24];
+	char buf[24], *q = buf + sizeof buf;
 
 	if (w->o == NULL)
 		return;
-	snprintf(buf, sizeof buf, "%lX", h);
-	g_str(w, code, buf);
+	/* printf's "%lX", without printf (g_code) */
+	*--q = '\0';
+	do
+		*--q = "0123456789ABCDEF"[h % 16];
+	while ((h /= 16) != 0);
+	g_str(w, code, q);
 }
 
 /* A point: groups code, code + 10, code + 20. */

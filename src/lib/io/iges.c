@@ -71,10 +71,26 @@ iges_unit_parse(const char *s)
 	return -1;
 }
 
+/*
+ * v as printf's "%*ld" writes it, width w, into t (room for w + 21
+ * bytes, NUL-terminated); returns the length.  Every line ends in two
+ * such fields: printf for them was a fifth of dmiges's time.
+ */
+static int
+padded(char *t, int w, long v)
+{
+	char d[NUM_MAXLONG];
+	int n = num_format_long(d, v), pad = n < w ? w - n : 0;
+
+	memset(t, ' ', (size_t)pad);
+	memcpy(t + pad, d, (size_t)n + 1);
+	return pad + n;
+}
+
 static void
 end_line(struct sect *s)
 {
-	char tail[17];
+	char tail[40], f[40];
 
 	s->seq++;
 	if (s->o == NULL) {
@@ -82,9 +98,14 @@ end_line(struct sect *s)
 		return;
 	}
 	memset(s->buf + s->col, ' ', (size_t)(72 - s->col));
-	if (s->letter == 'P')
-		snprintf(s->buf + 64, 9, "%8ld", s->de);
-	snprintf(tail, sizeof tail, "%c%7ld\n", s->letter, s->seq);
+	/* as snprintf(buf + 64, 9, "%8ld") and "%c%7ld\n" cut to 9 would */
+	if (s->letter == 'P') {
+		padded(f, 8, s->de);
+		memcpy(s->buf + 64, f, 8);
+		s->buf[72] = '\0';
+	}
+	tail[0] = (char)s->letter;
+	tail[padded(tail + 1, 7, s->seq) + 1] = '\n';
 	memcpy(s->buf + 72, tail, 9);
 	out_bytes(s->o, s->buf, 81);
 	s->col = 0;
@@ -144,9 +165,10 @@ put_num(struct sect *s, double x, int delim)
 static void
 put_int(struct sect *s, long v, int delim)
 {
-	char t[24];
-	int n = snprintf(t, sizeof t, "%ld%c", v, delim);
+	char t[NUM_MAXLONG + 1];
+	int n = num_format_long(t, v);
 
+	t[n++] = (char)delim;
 	put(s, t, (size_t)n);
 }
 

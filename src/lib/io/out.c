@@ -327,10 +327,9 @@ out_num(struct dm_out *o, double x)
 void
 out_long(struct dm_out *o, long v)
 {
-	char tmp[24];
-	int n = snprintf(tmp, sizeof tmp, "%ld", v);
+	char tmp[NUM_MAXLONG];
 
-	out_bytes(o, tmp, (size_t)n);
+	out_bytes(o, tmp, (size_t)num_format_long(tmp, v));
 }
 
 void

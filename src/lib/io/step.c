@@ -103,9 +103,13 @@ static long
 begin_inst(struct wr *w)
 {
 	char t[32];
+	int n;
 
 	w->id++;
-	tok(w, t, (size_t)snprintf(t, sizeof t, "#%ld=", w->id));
+	t[0] = '#';
+	n = num_format_long(t + 1, w->id) + 1;
+	t[n++] = '=';
+	tok(w, t, (size_t)n);
 	return w->id;
 }
 
@@ -114,8 +118,11 @@ static void
 ref(struct wr *w, long id, int d)
 {
 	char t[32];
-	int n = snprintf(t, sizeof t, "#%ld", id);
+	int n;
 
+	/* the integers without printf, whose format parsing cost more than they */
+	t[0] = '#';
+	n = num_format_long(t + 1, id) + 1;
 	if (d)
 		t[n++] = (char)d;
 	tok(w, t, (size_t)n);
@@ -125,7 +132,7 @@ static void
 int_(struct wr *w, long v, int d)
 {
 	char t[32];
-	int n = snprintf(t, sizeof t, "%ld", v);
+	int n = num_format_long(t, v);
 
 	if (d)
 		t[n++] = (char)d;
