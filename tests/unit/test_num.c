@@ -38,6 +38,7 @@
 #define num_text num_text_portable
 #define num_format_real num_format_real_portable
 #define num_parse_uint num_parse_uint_portable
+#define num_format_long num_format_long_portable
 #define NUM_PORTABLE 1
 #include "num.c"
 #undef num_format
@@ -45,6 +46,7 @@
 #undef num_text
 #undef num_format_real
 #undef num_parse_uint
+#undef num_format_long
 
 /* splitmix64: raw 64-bit patterns, the same on every machine. */
 static uint64_t t_state = 0x243f6a8885a308d3ULL;
