@@ -160,7 +160,7 @@ clean:
 # Hardening.  make asan: the tools and unit tests built with
 # AddressSanitizer and UBSan into build-asan/; make asan-check: the whole
 # of make check against that build, halting on the first UBSan report
-# and with leak detection on.  DM_SANITIZED tells tests/hostile.bats not
+# and with leak detection on, then against clang's UBSan build (below).  DM_SANITIZED tells tests/hostile.bats not
 # to set ulimit -v (ASan reserves terabytes of address space) and to give
 # the slower build more time.
 ASANFLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g
@@ -169,9 +169,18 @@ ASANMAKE = $(MAKE) B=build-asan BIN=build-asan/bin CFLAGS="$(CFLAGS) $(ASANFLAGS
 asan:
 	$(ASANMAKE) all $(patsubst tests/unit/%.c, build-asan/%, $(UNITSRC))
 
+# Then the same check once more built by clang with UBSan alone, into
+# build-ubsan/: clang's float-cast-overflow (a double out of an int's
+# range converted to it), which gcc's UBSan does not check, halting on
+# the first report.  Both run even when the first fails.
+UBSANFLAGS = -fsanitize=undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer -g
+UBSANMAKE = $(MAKE) CC=clang B=build-ubsan BIN=build-ubsan/bin CFLAGS="$(CFLAGS) $(UBSANFLAGS)"
+
 asan-check:
-	UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
-	    DM_SANITIZED=1 $(ASANMAKE) check
+	@st=0; UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
+	    DM_SANITIZED=1 $(ASANMAKE) check || st=1; \
+	UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 $(UBSANMAKE) check || st=1; \
+	exit $$st
 
 # libFuzzer harnesses (tests/fuzz/), each run for FUZZ_SECONDS (default 60).
 fuzz:

@@ -2,6 +2,7 @@
  * dmstiff - the stiffness matrix K_ij = int alpha N_i'N_j' + beta N_i''N_j''
  * of each curve, as a stiffness block, a dense matrix, or an energy.
  */
+#include <stdio.h>
 #include <stdlib.h>
 #include <unistd.h>
 
@@ -98,7 +99,9 @@ write_dense(struct dm_out *out, const void *what, struct dm_err *e)
 /*
  * -e: each curve's 1/2 sum over x, y, z of P^T K P (homogeneous, and w
  * too, when rational), by quadrature of the curve's derivatives: the same
- * number without x^T K x's cancellation.
+ * number without x^T K x's cancellation.  The stiffness is of curves
+ * only: a surface gets a note on stderr that it was skipped, not a
+ * silent gap in the numbers.
  */
 static int
 write_energy(struct dm_out *out, const void *what, struct dm_err *e)
@@ -111,8 +114,12 @@ write_energy(struct dm_out *out, const void *what, struct dm_err *e)
 		const struct dm_curve *c = &o->curve;
 		double *x;
 
-		if (o->kind != DM_OBJ_CURVE)
+		if (o->kind != DM_OBJ_CURVE) {
+			fprintf(stderr, "%s: %s:%ld: -e: %s %s skipped: the energy is computed for curves only\n",
+			    cli_progname(), o->head.file, o->head.line, dm_obj_kind_name(o->kind),
+			    o->head.name);
 			continue;
+		}
 		if ((x = mem_alloc(4 * (size_t)c->n, sizeof *x)) == NULL)
 			return dm_errc(e, DM_ENOMEM, c->file, c->line, "out of memory");
 		for (j = 0; j < c->n; j++)

@@ -284,3 +284,12 @@ EOF"
 	[ "$status" -eq 0 ]
 	[[ "$output" == "usage: dmdxf"* ]]
 }
+
+@test "dmdxf -e: too many knot spans for the budget advises what applies with -e, and it works" {
+	awk 'BEGIN { print "curve big"; print "degree 3"
+		for (i = 0; i < 700003; i++) printf "cp %d %.6f 0\n", i, sin(i * 0.001); print "end" }' > "$T/spans.dm"
+	expect_bad_input "dmdxf: $T/spans.dm:1: " "700000 knot spans of 3 points each exceed 2000000 sampled points: -e starts from degree-many points a span; use -n 1 instead of -e, or spline entities (-s)" \
+	    "$BIN/dmdxf" -e 0.01 "$T/spans.dm"
+	"$BIN/dmdxf" -n 1 "$T/spans.dm" > /dev/null
+	"$BIN/dmdxf" -s -e 0.01 "$T/spans.dm" > /dev/null
+}

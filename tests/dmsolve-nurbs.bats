@@ -177,3 +177,15 @@ dist_at() {
 	size=$(awk '$1 == "cp" { for (k = 2; k <= 4; k++) { v = $k < 0 ? -$k : $k; if (v > m) m = v } } END { print m }' "$T/out.dm")
 	constraint_check "$T/out.dm" "$(awk -v s="$size" 'BEGIN { print 1e-12 * s }')"
 }
+
+@test "weights of 1e300 solve; W X beyond a double blames the weight, not the target" {
+	"$BIN/dmsolve" -W 1=1e300 -W 2=1e300 -W 3=1e300 -W 4=1e300 -W 5=1e300 "$D/ex2" > "$T/w.dm"
+	constraint_check "$T/w.dm" 1e-6
+	expect_bad_input "dmsolve: $D/ex2:" "this constraint's weight (1e+308) times its target overflows; scale all the weights down alike" \
+	    "$BIN/dmsolve" -W 1=1e308 -W 2=1e308 -W 3=1e308 -W 4=1e308 -W 5=1e308 "$D/ex2"
+	[[ "$stderr" != *"too far out"* ]]
+	# and a weight far from the others that once overflowed into NaN is named as the weights' spread
+	expect_bad_input "dmsolve: $D/ex2:14: " "<= 0: the constraint weights (1, 1.298362113378685, 1e+300" \
+	    "$BIN/dmsolve" -W 3=1e300 "$D/ex2"
+	[[ "$stderr" != *nan* ]]
+}

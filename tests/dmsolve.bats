@@ -239,3 +239,60 @@ setup() {
 	constraint_check "$last" 1e-7
 	[ "$(wc -l < "$T/ex3/ex3.dat")" -eq 400 ]
 }
+
+@test "knots spanning 3e307: the condition estimate overflows a double, said as such (no int overflow)" {
+	sed 's/^knots .*/knots 0 0 0 0 1e307 2e307 3e307 3e307 3e307 3e307/;
+	    s/^point 0.25 /point 1e307 /; s/^point 0.5 /point 1.5e307 /;
+	    s/^point 0.75 /point 2e307 /; s/^point 1 /point 3e307 /' "$T/curve.dm" > "$T/far.dm"
+	cat >> "$T/far.dm" <<-'EOF2'
+	point 0 0 0 0
+	point 1e307 1.5 2.5 0
+	point 3e307 8 0 0
+	EOF2
+	expect_bad_input "dmsolve: $T/far.dm:1: " "the condition estimate overflows a double; the knots span 3e+307" \
+	    "$BIN/dmsolve" -x "$T/far.dm"
+	[[ "$stderr" != *-2147483648* ]]
+}
+
+@test "a condition beyond double precision from bending names what works, and each does" {
+	{ straight_curve 100000 big; printf 'point 0 0 0 0\npoint 1 1 0 0\npoint 0.5 0.5 1 0\n'; } > "$T/big.dm"
+	expect_bad_input "dmsolve: $T/big.dm:1: " "bending grows it as n^4 (n = 100000), whatever -k or -x: use fewer control points, -b far below -a (or -b 0), or rest mode on a stiff foundation (-r -g 1e+08)" \
+	    "$BIN/dmsolve" -b 1 "$T/big.dm"
+	# what it said is no help fails as well; what it advises solves
+	run_failing 1 "$BIN/dmsolve" -x -b 1 "$T/big.dm"
+	"$BIN/dmsolve" -b 0 "$T/big.dm" > /dev/null
+	"$BIN/dmsolve" -a 1 -b 1e-8 "$T/big.dm" > /dev/null
+	"$BIN/dmsolve" -b 1 -r -g 1e+08 "$T/big.dm" > /dev/null
+	{ straight_curve 5000 small; printf 'point 0 0 0 0\npoint 1 1 0 0\npoint 0.5 0.5 1 0\n'; } > "$T/small.dm"
+	"$BIN/dmsolve" -b 1 "$T/small.dm" > /dev/null
+}
+
+@test "coordinates near 1e300 solve in penalty mode: the problem at 1 times 1e300, and -x" {
+	awk '$1 == "point" { printf "point %s %.17g %.17g %s\n", $2, $3 * 1e300, $4 * 1e300, $5; next }
+	    $1 == "cp" { printf "cp %.17g %.17g %s\n", $2 * 1e300, $3 * 1e300, $4; next } { print }' \
+	    "$D/ex1" > "$T/huge.dm"
+	"$BIN/dmsolve" "$T/huge.dm" | grep '^cp' > "$T/pen"
+	"$BIN/dmsolve" -x "$T/huge.dm" | grep '^cp' > "$T/ex"
+	"$BIN/dmsolve" "$D/ex1" | grep '^cp' > "$T/one"
+	# relative to the curve's size, 8e300: the penalty's own accuracy
+	paste "$T/pen" "$T/one" | awk '{ for (k = 2; k <= 3; k++) print ($k - $(k + 4) * 1e300) / 8e300 }' |
+	    max_within '$1' 1e-6
+	paste "$T/pen" "$T/ex" | awk '{ for (k = 2; k <= 3; k++) print ($k - $(k + 4)) / 8e300 }' |
+	    max_within '$1' 1e-6
+	# rest mode too
+	"$BIN/dmsolve" -r "$T/huge.dm" | grep '^cp' > "$T/rpen"
+	"$BIN/dmsolve" -r "$D/ex1" | grep '^cp' > "$T/rone"
+	paste "$T/rpen" "$T/rone" | awk '{ for (k = 2; k <= 3; k++) print ($k - $(k + 4) * 1e300) / 8e300 }' |
+	    max_within '$1' 1e-6
+}
+
+@test "knots spanning 1e-100: the default penalty overflows, said as such; -x solves" {
+	awk '$1 == "knots" { printf "knots"; for (i = 2; i <= NF; i++) printf " %.17g", $i * 1e-100; print ""; next }
+	    $1 == "point" { printf "point %.17g %s %s %s\n", $2 * 1e-100, $3, $4, $5; next } { print }' \
+	    "$D/ex1" > "$T/tiny.dm"
+	expect_bad_input "dmsolve: $T/tiny.dm:" "the default penalty, 1e+08 times the stiffness (mean diagonal 4.62" \
+	    "$BIN/dmsolve" "$T/tiny.dm"
+	stderr_has "" "overflows a double; use exact mode (-x), or rescale the knots"
+	[[ "$stderr" != *"penalty inf"* ]]
+	"$BIN/dmsolve" -x "$T/tiny.dm" > "$T/out.dm"
+}

@@ -129,3 +129,12 @@ setup() {
 	straight_curve 5001 > "$T/big.dm"
 	expect_bad_input "dmstiff: $T/big.dm:1: " "5000" "$BIN/dmstiff" -d "$T/big.dm"
 }
+
+@test "dmstiff -e: a surface is skipped with a line on stderr, the curves' energies written" {
+	{ printf 'dm 1\n'; grep -v -e '^#' -e '^dm 1$' "$BATS_TEST_DIRNAME/../data/ex1-curve.dm"
+	  printf 'surface s\ndegree 1 1\nsize 2 2\ncp 0 0 0\ncp 0 1 0\ncp 1 0 0\ncp 1 1 1\nend\n'; } > "$T/cs.dm"
+	run --separate-stderr "$BIN/dmstiff" -e "$T/cs.dm"
+	[ "$status" -eq 0 ]
+	[ "$(echo "$output" | wc -l)" -eq 1 ]
+	[[ "$stderr" == "dmstiff: $T/cs.dm:"*": -e: surface s skipped: the energy is computed for curves only" ]]
+}

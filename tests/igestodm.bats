@@ -298,3 +298,13 @@ bad() {
 	[ -z "$output" ]
 	[[ "$stderr" == *"claim.igs:5: entity 126 at D1: 15 parameters where its counts give 250000013"* ]]
 }
+
+@test "a property pointer out of any range (1e300) names nothing: no float-to-int overflow" {
+	igesfile > "$T/pp.igs" <<-'EOF2'
+	126 0 00000000 0 far 126,1,1,1,0,1,0,0.,0.,1.,1.,1.,1.,0.,0.,0.,1.,1.,0.,0.,1.,0.,0.,1.,0,1,1.E300;
+	EOF2
+	run --separate-stderr "$BIN/igestodm" "$T/pp.igs"
+	[ "$status" -eq 0 ]
+	[ -z "$stderr" ]
+	echo "$output" | grep -qx 'curve far'
+}

@@ -71,14 +71,14 @@ push_cb(void *ctx, double t, const double *x)
  */
 static int
 span_check(const double *U, int n, int p, long per, long budget,
-    struct dm_err *e)
+    const char *fix, struct dm_err *e)
 {
 	long spans = sample_nspans(U, n, p);
 
 	if (per > (budget - 1) / spans)
 		return dm_errc(e, DM_ELIMIT, NULL, 0,
-		    "%ld knot spans of %ld points each exceed %ld sampled points: ask for fewer (-n)",
-		    spans, per, DXF_MAXPOINTS);
+		    "%ld knot spans of %ld points each exceed %ld sampled points: %s",
+		    spans, per, DXF_MAXPOINTS, fix);
 	return 0;
 }
 
@@ -87,7 +87,7 @@ static int
 span_params(const double *U, int n, int p, long per, long budget, double **t,
     long *nt, struct dm_err *e)
 {
-	if (span_check(U, n, p, per, budget, e) < 0)
+	if (span_check(U, n, p, per, budget, "ask for fewer (-n)", e) < 0)
 		return -1;
 	*nt = per * sample_nspans(U, n, p) + 1;
 	if ((*t = malloc(sizeof(double) * (size_t)*nt)) == NULL)
@@ -118,7 +118,9 @@ sample_curve(const struct dm_curve *c, const struct dxf_opts *opt,
 		return dm_errf(e, NULL, 0,
 		    "-e %s is below 1e-10 of the curve's size %s: use a larger tolerance",
 		    num_text(opt->tol).s, num_text(extent_size(c->P, (size_t)c->n)).s);
-	if (span_check(c->U, c->n, c->p, so.per, *b->budget, e) < 0)
+	if (span_check(c->U, c->n, c->p, so.per, *b->budget, opt->tol > 0 ?
+	    "-e starts from degree-many points a span; use -n 1 instead of -e, or spline entities (-s)" :
+	    "ask for fewer (-n)", e) < 0)
 		return -1;
 	b->e = e;
 	return sample_walk(&f, &so, push_cb, b) != 0 ? -1 : 0;

@@ -1229,7 +1229,12 @@ name_pointer(struct reader *r, size_t props, long nprops, long *namede)
 
 	*namede = 0;
 	for (k = 0; k < nprops; k++) {
-		p = (long)r->pa.v[props + (size_t)k];
+		double x = r->pa.v[props + (size_t)k];
+
+		/* a pointer past the directory (or a string, NaN) names nothing */
+		if (!(x >= 1 && x <= 2 * (double)r->nde))
+			continue;
+		p = (long)x;
 		if (p >= 1 && p % 2 == 1 && (p - 1) / 2 < (long)r->nde &&
 		    r->de[(p - 1) / 2].type == 406 && r->de[(p - 1) / 2].form == 15) {
 			*namede = p;

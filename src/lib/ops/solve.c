@@ -204,29 +204,77 @@ sys_solve(struct sys *s, const double *f, const double *t, double *x, int nc)
 	}
 }
 
+/* Every entry of a[0..len) (a may be NULL) times 2^k: exact, barring underflow. */
+static void
+scale2(double *a, size_t len, int k)
+{
+	size_t i;
+
+	for (i = 0; a != NULL && i < len; i++)
+		a[i] = ldexp(a[i], k);
+}
+
+/* The largest magnitude in a[0..len) and *big, into *big (a may be NULL). */
+static void
+maxabs(const double *a, size_t len, double *big)
+{
+	size_t i;
+
+	for (i = 0; a != NULL && i < len; i++)
+		if (fabs(a[i]) > *big)
+			*big = fabs(a[i]);
+}
+
 /*
  * Rest mode solves for the displacement D = x - x0: the targets become
  * t - B x0.  base is x0 (NULL in absolute mode); x gets x0 + D, d gets D
  * (rest mode only).  Columns as sys_solve(); tt holds nc m targets.
+ *
+ * The solution is linear in the targets, the forces and x0, so when they
+ * reach beyond COORD_BIG (where the penalty's 2 a t, a up to 1e13 and
+ * more, would overflow) they are solved scaled by 2^-k, k the exponent of
+ * the largest, and the answer scaled back by 2^k: a power of two changes
+ * no mantissa, so the answer is the unscaled one's wherever that one is
+ * finite (only parts below 2^-1022 of the scale can underflow), and
+ * ordinary inputs are never scaled at all.  f, t and base are restored.
  */
-static void
-coord(struct sys *s, const double *f, const double *t, const double *base,
-    double *tt, double *d, double *x, int nc)
-{
-	size_t i, len = (size_t)nc * (size_t)s->n;
-	int k, c;
+#define COORD_BIG	0x1p64
 
-	if (base == NULL) {
-		sys_solve(s, f, t, x, nc);
-		return;
+static void
+coord(struct sys *s, double *f, double *t, double *base, double *tt,
+    double *d, double *x, int nc)
+{
+	size_t i, len = (size_t)nc * (size_t)s->n, lt = (size_t)nc * (size_t)s->m;
+	double big = 0;
+	int k, c, ex = 0;
+
+	maxabs(t, lt, &big);
+	maxabs(f, len, &big);
+	maxabs(base, len, &big);
+	if (big > COORD_BIG && isfinite(big)) {
+		frexp(big, &ex);
+		scale2(t, lt, -ex);
+		scale2(f, len, -ex);
+		scale2(base, len, -ex);
 	}
-	for (c = 0; c < nc; c++)
-		for (k = 0; k < s->m; k++)
-			tt[c * s->m + k] = t[c * s->m + k] -
-			    row_dot(&s->row[k], s->p, base + (size_t)c * s->n);
-	sys_solve(s, f, tt, d, nc);
-	for (i = 0; i < len; i++)
-		x[i] = base[i] + d[i];
+	if (base == NULL)
+		sys_solve(s, f, t, x, nc);
+	else {
+		for (c = 0; c < nc; c++)
+			for (k = 0; k < s->m; k++)
+				tt[c * s->m + k] = t[c * s->m + k] -
+				    row_dot(&s->row[k], s->p, base + (size_t)c * s->n);
+		sys_solve(s, f, tt, d, nc);
+		for (i = 0; i < len; i++)
+			x[i] = base[i] + d[i];
+	}
+	if (ex != 0) {
+		scale2(t, lt, ex);
+		scale2(f, len, ex);
+		scale2(base, len, ex);
+		scale2(x, len, ex);
+		scale2(d, len, ex);
+	}
 }
 
 /* Column c of an optional array of columns of n numbers. */
@@ -377,12 +425,39 @@ singular_error(const struct dm_curve *c, int row, struct dm_err *e)
 	    row);
 }
 
+/*
+ * Past DM_MAXCOND: say what would bring the condition down.  Neither the
+ * penalty nor exact mode enter it (H weighs the constraints like control
+ * points whatever the penalty).  Bending makes it grow as fast as n^4
+ * (stretching as n^2); what works against it is fewer control points,
+ * less bending, or rest mode's foundation gamma M stiff enough to hold
+ * the softest bending modes: its entries grow as gamma h against K's
+ * beta / h^3, so gamma ~ beta n^4 / 1e12 brings the ratio under 1e14
+ * (measured on cubics of 10^4 to 10^5 control points).  An estimate
+ * beyond a double comes from a stiffness at the ends of a double's
+ * range, the knots' span its cause.
+ */
 static int
-cond_error(const struct dm_curve *c, double cond, struct dm_err *e)
+cond_error(const struct dm_curve *c, double beta, double md, double cond,
+    struct dm_err *e)
 {
+	const char *what = "system cannot be solved accurately";
+	double span = c->U[c->n + c->p] - c->U[0], n4 = pow(c->n, 4);
+
+	if (!isfinite(cond) && (md < 1e-150 || md > 1e150))
+		return dm_errc(e, DM_ENUMERIC, c->file, c->line,
+		    "%s: the condition estimate overflows a double; the knots span %s, which puts the stiffness near the end of a double's range (rescale the knots nearer [0, 1])",
+		    what, num_text(span).s);
+	if (!isfinite(cond))
+		return dm_errc(e, DM_ENUMERIC, c->file, c->line,
+		    "%s: the condition estimate overflows a double", what);
+	if (beta > 0 && c->p >= 2)
+		return dm_errc(e, DM_ENUMERIC, c->file, c->line,
+		    "%s: condition estimate ~1e%d; bending grows it as n^4 (n = %d), whatever -k or -x: use fewer control points, -b far below -a (or -b 0), or rest mode on a stiff foundation (-r -g %.0e)",
+		    what, (int)floor(log10(cond) + 0.5), c->n, beta * n4 / 1e12 > 1 ? beta * n4 / 1e12 : 1);
 	return dm_errc(e, DM_ENUMERIC, c->file, c->line,
-	    "system cannot be solved accurately: condition estimate ~1e%d; use a smaller penalty (-k), exact mode (-x), or more constraints",
-	    (int)floor(log10(cond) + 0.5));
+	    "%s: condition estimate ~1e%d; stretching grows it as n^2 (n = %d), whatever -k or -x: use fewer control points or more constraints",
+	    what, (int)floor(log10(cond) + 0.5), c->n);
 }
 
 /*
@@ -801,6 +876,15 @@ guard(struct solve_work *w, struct sys *s, const struct dm_curve *c,
 		if (band_cholesky(n, p, s->U, &i) < 0)
 			return singular_error(c, i, e);
 	} else {
+		/*
+		 * The default penalty is DM_PENALTY times the stiffness: a
+		 * stiffness beyond 1e300 (a tiny knot span, a huge -a or -b)
+		 * takes it past a double.
+		 */
+		if (!isfinite(r->penalty_max))
+			return dm_errc(e, DM_ENUMERIC, c->file, c->line,
+			    "system cannot be solved: the default penalty, %g times the stiffness (mean diagonal %s), overflows a double; use exact mode (-x), or rescale the knots nearer [0, 1] (their span, %s, sets the stiffness)",
+			    DM_PENALTY, num_text(w->md).s, num_text(c->U[c->n + c->p] - c->U[0]).s);
 		add_rows(s, 1);
 		if (band_cholesky(n, p, s->U, &i) < 0) {
 			/*
@@ -823,7 +907,7 @@ guard(struct solve_work *w, struct sys *s, const struct dm_curve *c,
 	if (cond > r->cond)
 		r->cond = cond;
 	if (cond > DM_MAXCOND)
-		return cond_error(c, cond, e);
+		return cond_error(c, w->beta, w->md, cond, e);
 	return 0;
 }
 
@@ -845,7 +929,7 @@ add_forces(struct solve_work *w, const struct dm_curve *c, const struct solve_re
 	}
 }
 
-/* Control weight i came out wi <= 0: name it and the constraint weights. */
+/* Control weight i came out wi <= 0 or NaN: name it and the constraint weights. */
 static int
 weight_error(const struct dm_curve *c, const struct solve_report *r, int i,
     double wi, struct dm_err *e)
@@ -859,6 +943,10 @@ weight_error(const struct dm_curve *c, const struct solve_report *r, int i,
 		if (r->con[k].order == 0)
 			used += (size_t)snprintf(list + used, sizeof list - used, "%s%s",
 			    used ? ", " : "", num_text(r->con[k].w).s);
+	if (isnan(wi))
+		return dm_errc(e, DM_ENUMERIC, c->file, c->line,
+		    "weight of control point %d comes out NaN: the weight system overflowed a double with the constraint weights (%s)",
+		    i, list);
 	return dm_errc(e, DM_ENUMERIC, c->file, c->line,
 	    "weight of control point %d comes out %.3g <= 0: the constraint weights (%s) are too far apart",
 	    i, wi, list);
@@ -923,7 +1011,12 @@ solve_xyz(struct solve_work *w, const struct solve_opts *o, const struct solve_r
 	coord(&w->s, w->f, w->tgt, o->rest ? w->Ph0 : NULL, w->tt, w->D, w->Ph, 3);
 }
 
-/* A solution beyond a double: say which target asked for it. */
+/*
+ * A solution beyond a double: say what asked for it.  A rational curve's
+ * targets are W X, which can overflow although W and X do not: then the
+ * weights are to blame, and scaling them all alike leaves the curve as it
+ * is.  Otherwise the target farthest out.
+ */
 static int
 overflow_check(const struct solve_work *w, const struct dm_curve *c,
     const struct solve_report *r, struct dm_err *e)
@@ -936,6 +1029,12 @@ overflow_check(const struct solve_work *w, const struct dm_curve *c,
 		;
 	if (i == len && isfinite(w->md))
 		return 0;
+	for (k = 0; k < w->m; k++)
+		for (cc = 0; cc < 3; cc++)
+			if (!isfinite(w->tgt[(size_t)cc * w->m + k]))
+				return dm_errc(e, DM_ENUMERIC, r->con[k].rec->file, r->con[k].rec->line,
+				    "the solution overflows a double: this constraint's weight (%s) times its target overflows; scale all the weights down alike (the curve stays the same)",
+				    num_text(w->split ? w->wd[(size_t)k * (DM_MAXDEG + 1)] : r->con[k].w).s);
 	for (k = 0; k < w->m; k++)
 		for (cc = 0; cc < 3; cc++)
 			if (fabs(r->con[k].x[cc]) > bx) {
