@@ -61,6 +61,11 @@ for n in 1000 10000 100000 1000000; do
 		awk -v n=$n -v mode=$mode -v wall="$wall" -v r="$rd" -v s="$sv" -v w="$wr" -v m="$mem" 'BEGIN {
 			printf "%-8d %-5s %9.3f %9.3f %9.3f %9.3f %6.0f%% %9.1f\n", n, mode, wall, r, s, w,
 			    100 * (r + w) / (r + s + w), m / 1024 }'
+		[ $mode = pen ] && penwall=$wall
+		if [ $n = 1000000 ] && [ $mode = exact ]; then
+			awk -v e="$wall" -v p="$penwall" 'BEGIN {
+				printf "exact over penalty at 10^6 (whole process, medians): %.2fx (goal 1.25x)\n", e / p }'
+		fi
 		if [ $n = 1000000 ] && [ $mode = pen ]; then
 			awk '{ k += $3 < $2 + $4 } END {
 				printf "target at 10^6 (penalty): solve below read + write in %d of %d runs; ", k, NR }' "$tmp/runs"
