@@ -316,11 +316,13 @@ every_case() {
 	[ ! -s "$T/out" ]
 	grep -q 'not finite' "$T/err"
 	printf 'keep\n' > "$T/k"
-	bounded /dev/null "$T/out" "$T/err" "$BIN/dmsolve" -o "$T/k" tests/bad/drag-to-1e300.dm
+	# targets of +-1.7e308 close together: the curve between swings past a double
+	printf 'curve\ndegree 2\nknots 0 0 0 0.5 1 1 1\ncp 0 0 0\ncp 1 1 0\ncp 2 0 0\ncp 3 1 0\nend\npoint 0.4 1.7e308 0 0\npoint 0.6 -1.7e308 0 0\n' > "$T/swing.dm"
+	bounded /dev/null "$T/out" "$T/err" "$BIN/dmsolve" -o "$T/k" "$T/swing.dm"
 	[ "$st" -eq 1 ]
 	[ "$(cat "$T/k")" = keep ]
-	# dmsolve catches the overflow itself and names the drag
-	grep -q "^dmsolve: tests/bad/drag-to-1e300.dm:9: the solution overflows" "$T/err"
+	# dmsolve catches the overflow itself and names the constraint
+	grep -q "^dmsolve: $T/swing.dm:9: the solution overflows" "$T/err"
 }
 
 # Input encodings.
