@@ -115,9 +115,9 @@ write_energy(struct dm_out *out, const void *what, struct dm_err *e)
 		double *x;
 
 		if (o->kind != DM_OBJ_CURVE) {
-			fprintf(stderr, "%s: %s:%ld: -e: %s %s skipped: the energy is computed for curves only\n",
+			fprintf(stderr, "%s: %s:%ld: -e: %s%s%s skipped: the energy is computed for curves only\n",
 			    cli_progname(), o->head.file, o->head.line, dm_obj_kind_name(o->kind),
-			    o->head.name);
+			    o->head.name ? " " : "", o->head.name ? o->head.name : "");
 			continue;
 		}
 		if ((x = mem_alloc(4 * (size_t)c->n, sizeof *x)) == NULL)

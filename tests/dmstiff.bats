@@ -138,3 +138,11 @@ setup() {
 	[ "$(echo "$output" | wc -l)" -eq 1 ]
 	[[ "$stderr" == "dmstiff: $T/cs.dm:"*": -e: surface s skipped: the energy is computed for curves only" ]]
 }
+
+@test "dmstiff -e: an unnamed surface's note names its kind and line, no (null)" {
+	printf 'dm 1\nsurface\ndegree 1 1\nsize 2 2\ncp 0 0 0\ncp 0 1 0\ncp 1 0 0\ncp 1 1 1\nend\n' > "$T/s.dm"
+	run --separate-stderr "$BIN/dmstiff" -e "$T/s.dm"
+	[ "$status" -eq 0 ]
+	[ -z "$output" ]
+	[ "$stderr" = "dmstiff: $T/s.dm:2: -e: surface skipped: the energy is computed for curves only" ]
+}
