@@ -257,6 +257,7 @@ setup() {
 	run env BIN="$T/elsewhere/fake" sh "$D/ex2-sweep.sh" sweep
 	[ "$status" -ne 0 ]
 	[ "$(ls -A sweep | wc -l)" -eq 11 ]
+}
 
 @test "knots spanning 3e307: the condition estimate overflows a double, said as such (no int overflow)" {
 	sed 's/^knots .*/knots 0 0 0 0 1e307 2e307 3e307 3e307 3e307 3e307/;
