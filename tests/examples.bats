@@ -14,7 +14,7 @@ load bats-helpers
 
 # The pages whose examples are held to this; the others join as their
 # examples are made to run from the bundled data alone.
-PAGES="dmfit dmknot dmloft ibltodm dmibl dmreduce dmiges igestodm dmmesh dmstep steptodm dmwarp"
+PAGES="dmfit dmknot dmloft ibltodm dmibl dmreduce dmiges igestodm dmmesh dmstep steptodm dmwarp dmdiff dminfo"
 
 setup() {
 	: "${BIN:=$BATS_TEST_DIRNAME/../bin}"

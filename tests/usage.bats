@@ -59,6 +59,12 @@ need_mandoc() {
 			[ "${stderr#*$'\n'}" = "$want" ]
 			continue
 		fi
+		# dmdiff compares two files, dminfo reads any number: "a b" is no usage error
+		if [ "$t" = dmdiff ] || [ "$t" = dminfo ]; then
+			run_failing 2 "$BIN/$t" -Z
+			[ "${stderr#*$'\n'}" = "$want" ] || { printf '%s -Z:\n%s\n' "$t" "$stderr"; false; }
+			continue
+		fi
 		for args in "-Z" "a b"; do
 			# shellcheck disable=SC2086
 			run_failing 2 "$BIN/$t" $args
