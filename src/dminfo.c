@@ -329,7 +329,7 @@ json_shape(struct dm_out *o, const struct dm_object *ob)
 	jnums(o, (double[]){ s->p, s->q }, 2);
 	jkey(o, "control_points", 0);
 	out_long(o, (long)s->nu * s->nv);
-	jkey(o, "size", 0);
+	jkey(o, "net", 0);
 	jnums(o, (double[]){ s->nu, s->nv }, 2);
 	jkey(o, "domain", 0);
 	out_char(o, '[');
