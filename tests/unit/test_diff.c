@@ -4,7 +4,8 @@
  *  - a planar curve (surface) and the same moved by d normal to its
  *    plane are at Hausdorff distance d exactly (every point's nearest
  *    point on the other is its own translate); concentric circles of
- *    radii 1 and 1 + delta at delta;
+ *    radii 1 and 1 + delta at delta; a quadratic arch and its chord 1/2
+ *    apart, at the middle of their one span (between knots);
  *  - a curve and the same with knots inserted, and a curve (surface)
  *    and the same reversed, are at distance 0 to rounding: the second
  *    only by the global search, as its parameters run the other way;
@@ -128,6 +129,20 @@ test_circles(void)
 	struct dm_err e;
 	double delta = 1e-3;
 
+	/* a quadratic arch and its chord: 1/2 apart at the middle of their one span */
+	{
+		static const double U[6] = { 0, 0, 0, 1, 1, 1 }, V[4] = { 0, 0, 1, 1 };
+		static const double arch[9] = { 0, 0, 0, 1, 1, 0, 2, 0, 0 }, chord[6] = { 0, 0, 0, 2, 0, 0 };
+
+		make_curve_xyz(&a, 3, 2, U, arch);
+		make_curve_xyz(&b, 2, 1, V, chord);
+		diff_curves(&a, &b, DIFF_PER, 0, &far, &e);
+		ok(fabs(far.d - 0.5) < 1e-15 && far.a[0] == 0.5 && far.b[0] == 0.5,
+		    "an arch and its chord: 1/2 at the middle of the span (%.17g at %g, %g)",
+		    far.d, far.a[0], far.b[0]);
+		curve_free(&a);
+		curve_free(&b);
+	}
 	circle(&a, 1);
 	circle(&b, 1 + delta);
 	diff_curves(&a, &b, DIFF_PER, 0, &far, &e);
