@@ -30,7 +30,7 @@ parse(int argc, char *argv[], struct opts *op)
 {
 	int ch, eflag = 0, rflag = 0;
 
-	while ((ch = getopt(argc, argv, "e:ghrv")) != -1) {
+	while ((ch = cli_getopt(argc, argv, "e:ghrv", usage, NULL)) != -1) {
 		switch (ch) {
 		case 'e':
 			if (cli_double(optarg, &op->diff.tol) < 0 || op->diff.tol < 0)
@@ -40,17 +40,12 @@ parse(int argc, char *argv[], struct opts *op)
 		case 'g':
 			op->diff.geometry = 1;
 			break;
-		case 'h':
-			cli_help(usage);
-			break;
 		case 'r':
 			rflag = 1;
 			break;
 		case 'v':
 			op->diff.verbose = 1;
 			break;
-		default:
-			cli_usage(usage, NULL);
 		}
 	}
 	op->diff.rel = rflag || !eflag;

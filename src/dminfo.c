@@ -433,7 +433,7 @@ parse(int argc, char *argv[], struct opts *op, char ***files, int *nfiles)
 {
 	int ch, i, stdin_seen = 0;
 
-	while ((ch = getopt(argc, argv, "a:b:ho:j")) != -1) {
+	while ((ch = cli_getopt(argc, argv, "a:b:ho:j", usage, NULL)) != -1) {
 		switch (ch) {
 		case 'a':
 			if (cli_double(optarg, &op->alpha) < 0 || op->alpha < 0)
@@ -445,17 +445,12 @@ parse(int argc, char *argv[], struct opts *op, char ***files, int *nfiles)
 				cli_badarg(usage, ch, optarg, "a number >= 0");
 			op->has_beta = 1;
 			break;
-		case 'h':
-			cli_help(usage);
-			break;
 		case 'j':
 			op->json = 1;
 			break;
 		case 'o':
 			op->out = optarg;
 			break;
-		default:
-			cli_usage(usage, NULL);
 		}
 	}
 	*files = argv + optind;

@@ -207,6 +207,7 @@ twice() {
 	for t in $TOOLS; do
 		run --separate-stderr "$BIN/$t" -Z
 		[ "$status" -eq 2 ] && [ "${stderr_lines[0]}" = "$t: unknown option -Z" ] || { echo "$t: ${stderr_lines[0]}"; false; }
+		"$BIN/$t" -h | grep -q -- '-o OUT' || continue	# dmdiff writes no file
 		run --separate-stderr "$BIN/$t" -o
 		[ "$status" -eq 2 ] && [ "${stderr_lines[0]}" = "$t: -o needs an argument" ] || { echo "$t: ${stderr_lines[0]}"; false; }
 	done
