@@ -554,14 +554,18 @@ record_line(struct parser *ps)
 	r.kind = record_kind(kw);
 	switch (r.kind) {
 	case DM_REC_POINT:
+	case DM_REC_MOVE:
 		nw = 1;
 		/* FALLTHROUGH */
 	case DM_REC_TANGENT:
+	case DM_REC_DIRECTION:
 	case DM_REC_FORCE:
 		if (want_tokens(ps, 5, 5 + nw, dm_rec_form(r.kind)) < 0 ||
 		    numbers(ps, 1, &r.t, 1) < 0 || numbers(ps, 2, r.x, 3) < 0)
 			return -1;
-		r.order = r.kind == DM_REC_TANGENT;
+		r.order = r.kind == DM_REC_TANGENT || r.kind == DM_REC_DIRECTION;
+		if (r.kind == DM_REC_DIRECTION && r.x[0] == 0 && r.x[1] == 0 && r.x[2] == 0)
+			return dm_errf(ps->e, FILE_LINE(ps), "direction 0 0 0 is no direction: give a nonzero vector");
 		break;
 	case DM_REC_DERIV:
 		if (want_tokens(ps, 6, 6, dm_rec_form(r.kind)) < 0 ||
@@ -859,7 +863,7 @@ dm_write_record(struct dm_out *o, const struct dm_record *r)
 	out_num(o, r->t);
 	out_char(o, ' ');
 	out_nums(o, r->x, 3);
-	if (r->kind == DM_REC_POINT && r->has_w) {
+	if ((r->kind == DM_REC_POINT || r->kind == DM_REC_MOVE) && r->has_w) {
 		out_char(o, ' ');
 		out_num(o, r->w);
 	}

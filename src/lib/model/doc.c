@@ -17,6 +17,8 @@ static const struct {
 	[DM_REC_PIN] = { "pin", "pin T" },
 	[DM_REC_DRAG] = { "drag", "drag X0 Y0 Z0 X Y Z [W]" },
 	[DM_REC_FORCE] = { "force", "force T X Y Z" },
+	[DM_REC_MOVE] = { "move", "move T DX DY DZ [W]" },
+	[DM_REC_DIRECTION] = { "direction", "direction T X Y Z" },
 };
 
 const char *

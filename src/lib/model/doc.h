@@ -26,12 +26,14 @@ enum dm_rec_kind {
 	DM_REC_PIN,		/* pin T */
 	DM_REC_DRAG,		/* drag X0 Y0 Z0 X Y Z [W] */
 	DM_REC_FORCE,		/* force T X Y Z */
+	DM_REC_MOVE,		/* move T DX DY DZ [W]: order 0, x the vector */
+	DM_REC_DIRECTION,	/* direction T X Y Z: order 1, x the direction */
 	DM_REC_NKIND
 };
 
 struct dm_record {
 	enum dm_rec_kind kind;
-	int order;		/* derivative order: 0 point/pin/drag, 1 tangent, K deriv */
+	int order;		/* derivative order: 0 point/pin/drag/move, 1 tangent/direction, K deriv */
 	double t;		/* parameter (not for drag) */
 	double x[3];		/* target, or force */
 	double from[3];		/* drag: the point picked */

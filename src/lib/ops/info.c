@@ -100,6 +100,19 @@ info_object(const struct dm_object *ob, double alpha, double beta,
 	return energy(&ob->curve, alpha, beta, &inf->energy, e);
 }
 
+/* The sine of the angle between a and b, |a x b| / (|a| |b|); 1 for a zero a. */
+static double
+sine(const double *a, const double *b)
+{
+	double x = a[1] * b[2] - a[2] * b[1], y = a[2] * b[0] - a[0] * b[2];
+	double z = a[0] * b[1] - a[1] * b[0];
+	double na = hypot(hypot(a[0], a[1]), a[2]), nb = hypot(hypot(b[0], b[1]), b[2]);
+
+	if (na == 0)
+		return 1;
+	return hypot(hypot(x, y), z) / (na * nb);
+}
+
 double
 info_residual(const struct dm_record *r, const struct dm_curve *c)
 {
@@ -116,6 +129,12 @@ info_residual(const struct dm_record *r, const struct dm_curve *c)
 	case DM_REC_DRAG:
 		curve_invert(c, r->x, &d);
 		return d;
+	case DM_REC_MOVE:
+		/* its target is the curve as read plus the vector: this curve */
+		return sqrt(r->x[0] * r->x[0] + r->x[1] * r->x[1] + r->x[2] * r->x[2]);
+	case DM_REC_DIRECTION:
+		curve_derivs(c, r->t, 1, D);
+		return sine(D + 3, r->x);
 	default:
 		return NAN;
 	}

@@ -44,7 +44,10 @@ int info_object(const struct dm_object *ob, double alpha, double beta,
  * |C^(K)(T) - X| for point (K = 0), tangent (1) and deriv K, the
  * derivative from the span to the right of T (curve_derivs); for drag the
  * distance of the target X from the curve (point inversion); 0 for pin,
- * whose target is the curve's own point; NaN for force, which is no
+ * whose target is the curve's own point; for move |D|, its target being
+ * this curve's point plus D; for direction the sine of the angle between
+ * C'(T) and the direction, |C' x d| / (|C'| |d|) (1 where C'(T) = 0);
+ * NaN for force, which is no
  * constraint.  Weights play no part: the residual is in 3D.  O(p^2), a
  * drag O(n p^2).
  */

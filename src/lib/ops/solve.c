@@ -346,7 +346,8 @@ resolve(const struct dm_curve *c, const struct dm_record *const *rec, int nrec,
 			continue;
 		}
 		q->rec = x;
-		q->order = x->kind == DM_REC_DRAG || x->kind == DM_REC_PIN ? 0 : x->order;
+		q->order = x->kind == DM_REC_DRAG || x->kind == DM_REC_PIN ||
+		    x->kind == DM_REC_MOVE ? 0 : x->order;
 		if (q->order > c->p)
 			return dm_errf(e, x->file, x->line,
 			    "derivative of order %d above the curve's degree %d is zero: it cannot be constrained",
@@ -355,9 +356,17 @@ resolve(const struct dm_curve *c, const struct dm_record *const *rec, int nrec,
 			q->t = curve_invert(c, x->from, NULL);
 		else
 			q->t = x->t;
+		if (x->kind == DM_REC_DIRECTION)
+			return dm_errf(e, x->file, x->line,
+			    "a direction constraint is not solved by this version (its equations couple x, y and z); use tangent T X Y Z with the length wanted");
 		if (x->kind == DM_REC_PIN) {
 			curve_derivs(c, q->t, 0, d);
 			memcpy(q->x, d, sizeof q->x);
+		} else if (x->kind == DM_REC_MOVE) {
+			/* the target: the curve as read, at T, plus the vector */
+			curve_derivs(c, q->t, 0, d);
+			for (k = 0; k < 3; k++)
+				q->x[k] = d[k] + x->x[k];
 		} else
 			memcpy(q->x, x->x, sizeof q->x);
 		q->w = x->has_w ? x->w : curve_weight(c, q->t);

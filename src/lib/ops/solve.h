@@ -21,7 +21,7 @@
  * p + 1 consecutive numbers, so B_k^T B_k stays inside the band.
  *
  * A rational curve's weights come from its point-type constraints alone
- * (point, pin, drag, each with its weight W: B w = W, eq. 34).  With only
+ * (point, pin, drag, move, each with its weight W: B w = W, eq. 34).  With only
  * those, x, y and z share w's rows (B P^h = W X).  A tangent or deriv
  * constraint holds in 3D, C^(K)(T) = X, and once w is known that is linear
  * in P^h too (Leibniz's rule on C = P^h / w): a row of p + 1 numbers like
