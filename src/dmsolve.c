@@ -1,6 +1,6 @@
 /*
  * dmsolve - manipulate B-spline and NURBS curves by energy minimisation
- * under point, derivative, pin and drag constraints and forces.
+ * under point, derivative, pin, drag and move constraints and forces.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,7 +17,7 @@
 
 static const char usage[] =
     "dmsolve [-a ALPHA] [-b BETA] [-c FILE] [-k A] [-x] [-r [-g G]] [-v]\n"
-    "               [-W K=W] [-o OUT] [FILE]";
+    "               [-W K=W] [-X K] [-o OUT] [FILE]";
 
 #define MAXCON 1000000000L	/* the largest constraint number of -W */
 
@@ -27,7 +27,10 @@ struct opts {
 	int nc;
 	long *wk;		/* -W K=W: so.wk and so.wv */
 	double *wv;
+	long *xk;		/* -X K: the constraints released */
+	int nx;
 	int verbose;		/* -v */
+	int warned;		/* the rest mode warning given */
 	struct cli_io io;
 };
 
@@ -50,6 +53,16 @@ parse_weight(const char *s, long *k, double *w)
 	return cli_double(end + 1, w) < 0 || !(*w > 0) ? -1 : 0;
 }
 
+/* -X K: a constraint number K from 1. */
+static int
+parse_number(const char *s, long *k)
+{
+	char *end;
+
+	*k = strtol(s, &end, 10);
+	return end == s || *end != '\0' || *k < 1 || *k > MAXCON ? -1 : 0;
+}
+
 static void
 parse(int argc, char *argv[], struct opts *op)
 {
@@ -63,9 +76,10 @@ parse(int argc, char *argv[], struct opts *op)
 	op->cfile = calloc((size_t)argc, sizeof *op->cfile);
 	op->wk = calloc((size_t)argc, sizeof *op->wk);
 	op->wv = calloc((size_t)argc, sizeof *op->wv);
-	if (!op->cfile || !op->wk || !op->wv)
+	op->xk = calloc((size_t)argc, sizeof *op->xk);
+	if (!op->cfile || !op->wk || !op->wv || !op->xk)
 		cli_nomem();
-	while ((ch = cli_getopt(argc, argv, "a:b:c:g:hk:o:rvxW:", usage, &op->io)) != -1) {
+	while ((ch = cli_getopt(argc, argv, "a:b:c:g:hk:o:rvxW:X:", usage, &op->io)) != -1) {
 		switch (ch) {
 		case 'a':
 			if (cli_double(optarg, &so->alpha) < 0 || so->alpha < 0)
@@ -103,6 +117,11 @@ parse(int argc, char *argv[], struct opts *op)
 				cli_badarg(usage, ch, optarg,
 				    "K=W, a constraint number K >= 1 and a weight W > 0");
 			so->nw++;
+			break;
+		case 'X':
+			if (parse_number(optarg, &op->xk[op->nx]) < 0)
+				cli_badarg(usage, ch, optarg, "a constraint number K >= 1");
+			op->nx++;
 			break;
 		}
 	}
@@ -210,22 +229,96 @@ applied(const struct solve_con *q, int rational)
 	return r;
 }
 
+/* Whether constraint number k (from 1) is released by -X. */
+static int
+released(const struct opts *op, long k)
+{
+	int i;
+
+	for (i = 0; i < op->nx; i++)
+		if (op->xk[i] == k)
+			return 1;
+	return 0;
+}
+
+/*
+ * -X: the constraints released from list (numbered from 1 as -W numbers
+ * them, forces not counted) are left out, and so->wk (wk, as many as
+ * op->so.nw) renumbered to the constraints that remain, so that -W K and
+ * -X K name the same constraint.  0, or -1 with e filled for a -X K or
+ * -W K past the last constraint, or a -W K released by -X.
+ */
+static int
+release(const struct dm_curve *c, const struct dm_record **list, size_t *nr,
+    const struct opts *op, struct solve_opts *so, long *wk, struct dm_err *e)
+{
+	size_t i, kept = 0;
+	long ncon = 0, k, below;
+	int j;
+
+	for (i = 0; i < *nr; i++)
+		ncon += list[i]->kind != DM_REC_FORCE;
+	for (j = 0; j < op->nx; j++)
+		if (op->xk[j] > ncon)
+			return dm_errf(e, c->file, c->line, "-X %ld: the curve has %ld constraint%s",
+			    op->xk[j], ncon, ncon == 1 ? "" : "s");
+	for (j = 0; j < so->nw; j++) {
+		if (so->wk[j] > ncon)
+			return dm_errf(e, c->file, c->line, "-W %ld: the curve has %ld constraint%s",
+			    so->wk[j], ncon, ncon == 1 ? "" : "s");
+		if (released(op, so->wk[j]))
+			return dm_errf(e, c->file, c->line,
+			    "-W %ld: constraint %ld is released by -X", so->wk[j], so->wk[j]);
+		for (k = 1, below = 0; k < so->wk[j]; k++)
+			below += released(op, k);
+		wk[j] = so->wk[j] - below;
+	}
+	so->wk = wk;
+	for (i = 0, k = 0; i < *nr; i++)
+		if (list[i]->kind == DM_REC_FORCE || !released(op, ++k))
+			list[kept++] = list[i];
+	*nr = kept;
+	return 0;
+}
+
+/*
+ * One warning a run: rest mode without a foundation and a single point
+ * constraint.  The displacement's energy is then least, zero, for a
+ * constant D (K 1 = 0 and B 1 = 1): every control point, homogeneous on a
+ * rational curve, moves by the same vector, and on a B-spline the whole
+ * curve translates.
+ */
+static void
+rigid_warning(struct opts *op, const struct solve_report *r)
+{
+	if (op->warned || !op->so.rest || op->so.gamma > 0 || r->unchanged ||
+	    r->ncon != 1 || r->con[0].order != 0)
+		return;
+	op->warned = 1;
+	fprintf(stderr, "%s: warning: in rest mode with no foundation a single point constraint moves every control point by the same vector (the curve translates); add -g G, an elastic foundation, to keep the edit local\n",
+	    cli_progname());
+}
+
 /*
  * Solve curve o under its own records and then those of the -c files;
  * its records become the constraints as applied and the forces, as the
  * output states them.
  */
 static int
-solve_object(struct dm_object *o, const struct cfiles *cf, const struct opts *op,
+solve_object(struct dm_object *o, const struct cfiles *cf, struct opts *op,
     struct dm_err *e)
 {
 	const struct dm_record **list;
 	struct dm_record *rec;
 	struct solve_report r;
+	struct solve_opts so = op->so;
+	long *wk;
 	size_t nr = 0;
 	int i, k, rc = 0;
 
-	if ((list = malloc((cf->nrec + (size_t)o->nrec + 1) * sizeof *list)) == NULL)
+	list = malloc((cf->nrec + (size_t)o->nrec + 1) * sizeof *list);
+	wk = malloc(((size_t)so.nw + 1) * sizeof *wk);
+	if (list == NULL || wk == NULL)
 		cli_nomem();
 	for (k = 0; k < o->nrec; k++)
 		list[nr++] = &o->rec[k];
@@ -234,11 +327,15 @@ solve_object(struct dm_object *o, const struct cfiles *cf, const struct opts *op
 			if ((rc = dm_record_check(&cf->doc[i].loose[k], &o->curve, e)) == 0)
 				list[nr++] = &cf->doc[i].loose[k];
 		}
+	if (rc == 0 && op->nx > 0)
+		rc = release(&o->curve, list, &nr, op, &so, wk, e);
 	if (rc == 0)
-		rc = solve_curve(&o->curve, o->stiff, list, (int)nr, &op->so, &r, e);
+		rc = solve_curve(&o->curve, o->stiff, list, (int)nr, &so, &r, e);
 	free(list);
+	free(wk);
 	if (rc < 0)
 		return -1;
+	rigid_warning(op, &r);
 	if (op->verbose)
 		verbose(&o->curve, &r, op->so.exact);
 	if ((rec = calloc((size_t)r.ncon + (size_t)r.nforce + 1, sizeof *rec)) == NULL)
@@ -256,7 +353,7 @@ solve_object(struct dm_object *o, const struct cfiles *cf, const struct opts *op
 
 /* Each curve solved in turn; a surface passes through as it is. */
 static int
-solve_doc(struct dm_doc *doc, const struct cfiles *cf, const struct opts *op,
+solve_doc(struct dm_doc *doc, const struct cfiles *cf, struct opts *op,
     struct dm_err *e)
 {
 	int i;
@@ -299,5 +396,6 @@ main(int argc, char *argv[])
 	free(op.cfile);
 	free(op.wk);
 	free(op.wv);
+	free(op.xk);
 	return 0;
 }
