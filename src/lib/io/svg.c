@@ -653,7 +653,12 @@ record_mark(const struct dm_curve *now, const struct dm_curve *before,
 		memcpy(m->b, m->a, sizeof m->b);
 	} else if (r->kind == DM_REC_DRAG)
 		curve_point(before, curve_invert(before, r->from, NULL), m->a);
-	else if (m->kind == MARK_PAIR)
+	else if (r->kind == DM_REC_MOVE) {
+		/* a point whose target is where it was, plus the vector */
+		curve_point(before, r->t, m->a);
+		for (int k = 0; k < 3; k++)
+			m->b[k] = m->a[k] + r->x[k];
+	} else if (m->kind == MARK_PAIR)
 		curve_point(before, r->t, m->a);
 	else
 		curve_point(now, r->t, m->a);
