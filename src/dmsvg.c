@@ -14,8 +14,8 @@
 #include "svg.h"
 
 static const char usage[] =
-    "dmsvg [-v AZ,EL] [-s WIDTHxHEIGHT] [-b XMIN,YMIN,XMAX,YMAX] [-l LAYERS]\n"
-    "             [-o OUT] [FILE]";
+    "dmsvg [-w] [-v AZ,EL] [-s WIDTHxHEIGHT] [-b XMIN,YMIN,XMAX,YMAX] [-l LAYERS]\n"
+    "             [-T TITLE] [-o OUT] [FILE]";
 
 struct opts {
 	double view[2];		/* -v AZ,EL */
@@ -24,6 +24,8 @@ struct opts {
 	int boxed;
 	int layers;		/* -l */
 	int layers_given;
+	const char *title;	/* -T */
+	int window;		/* -w: print the window instead */
 	struct cli_io io;
 };
 
@@ -35,6 +37,8 @@ struct picture {
 	struct svg_mesh faces;
 	struct svg_view view;
 	int layers;
+	const char *title;
+	int window;
 };
 
 static void
@@ -43,7 +47,7 @@ parse(int argc, char *argv[], struct opts *op)
 	double *b = op->box;
 	int ch;
 
-	while ((ch = cli_getopt(argc, argv, "b:hl:o:s:v:", usage, &op->io)) != -1) {
+	while ((ch = cli_getopt(argc, argv, "b:hl:o:s:T:v:w", usage, &op->io)) != -1) {
 		switch (ch) {
 		case 'b':
 			if (cli_doubles(optarg, 4, b) < 0 || !(b[0] < b[2] && b[1] < b[3]))
@@ -55,7 +59,7 @@ parse(int argc, char *argv[], struct opts *op)
 			if (svg_layers(optarg, &op->layers) < 0)
 				cli_badarg(usage, ch, optarg, "a list of surface, "
 				    "polygon, curve, knots, points, constraints, "
-				    "legend, faces, edges, all");
+				    "legend, faces, edges, axes, grid, scale, all");
 			op->layers_given = 1;
 			break;
 		case 's':
@@ -63,9 +67,15 @@ parse(int argc, char *argv[], struct opts *op)
 				cli_badarg(usage, ch, optarg, "WIDTHxHEIGHT, "
 				    "each from 1 to %d", SVG_MAXSIZE);
 			break;
+		case 'T':
+			op->title = optarg;
+			break;
 		case 'v':
 			if (cli_doubles(optarg, 2, op->view) < 0)
 				cli_badarg(usage, ch, optarg, "AZ,EL in degrees");
+			break;
+		case 'w':
+			op->window = 1;
 			break;
 		}
 	}
@@ -111,6 +121,8 @@ frame(struct picture *pic, const struct opts *op, struct dm_err *e)
 	if (op->boxed)
 		svg_view_window(&pic->view, b[0], b[1], b[2], b[3]);
 	pic->layers = op->layers;
+	pic->title = op->title;
+	pic->window = op->window;
 	if (pic->is_mesh) {
 		/* a mesh has only its faces and edges to draw */
 		if (!op->layers_given)
@@ -123,24 +135,39 @@ frame(struct picture *pic, const struct opts *op, struct dm_err *e)
 	return 0;
 }
 
+/*
+ * The picture, or with -w the window that -b takes to draw it as it is:
+ * "XMIN,YMIN,XMAX,YMAX", each number its shortest round trip.
+ */
 static int
 draw(struct dm_out *o, const void *what, struct dm_err *e)
 {
 	const struct picture *pic = what;
+	double box[4];
+	int i;
 
-	(void)e;
-	if (pic->is_mesh)
+	if (pic->window) {
+		svg_shown(&pic->view, box);
+		for (i = 0; i < 4; i++) {
+			if (i > 0)
+				out_char(o, ',');
+			out_num(o, box[i] + 0.0);
+		}
+		out_char(o, '\n');
+		return 0;
+	}
+	if (pic->is_mesh) {
 		svg_mesh_write(o, &pic->faces, &pic->view, pic->layers);
-	else
-		svg_write(o, &pic->doc, &pic->view, pic->layers);
-	return 0;
+		return 0;
+	}
+	return svg_write(o, &pic->doc, &pic->view, pic->layers, pic->title, e);
 }
 
 int
 main(int argc, char *argv[])
 {
 	struct opts op = {{0, 90}, {640, 480}, {0, 0, 0, 0}, 0, SVG_DEFAULT_LAYERS, 0,
-	    {NULL, NULL}};
+	    NULL, 0, {NULL, NULL}};
 	struct picture pic;
 	struct dm_err e;
 

@@ -1,9 +1,12 @@
 /*
  * svg.c - the SVG writer of dmsvg(1): view transform, the settings of
- * its adaptive sampling (geom/sample.c) and the picture's layers.  The
- * view transform is described in svg.h and in dmsvg(1); every number in
- * the picture is a pixel coordinate written with two decimals by put_px,
- * so the output is the same byte for byte.
+ * its adaptive sampling (geom/sample.c), the exact Bezier paths of the
+ * curves that have them, the picture's layers and its frame (axes, title,
+ * scale bar and legend around the plot).  The view transform is described
+ * in svg.h and in dmsvg(1).  A number of an exact path or of its matrix is
+ * written in the shortest text that reads back to it (num_format), every
+ * other one is a pixel coordinate written with two decimals by put_px, so
+ * the output is the same byte for byte.
  */
 #include <math.h>
 #include <stdio.h>
@@ -13,7 +16,9 @@
 #include "curve.h"
 #include "dmlimits.h"
 #include "invert.h"
+#include "knot.h"
 #include "mem.h"
+#include "num.h"
 #include "sample.h"
 #include "surface.h"
 #include "svg.h"
@@ -40,11 +45,23 @@
 #define PATH_PER_LINE	8	/* points per line of a path's d attribute */
 #define DEG_TO_RAD	(3.14159265358979323846 / 180.0)
 
+/*
+ * Twenty colours that tell apart on white: the eight strong ones first
+ * (the first eight objects keep them), then darker, then lighter ones;
+ * past twenty the colours come round again with a dash pattern.
+ */
 static const char *const palette[] = {
 	"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
-	"#9467bd", "#8c564b", "#e377c2", "#17becf"
+	"#9467bd", "#8c564b", "#e377c2", "#17becf",
+	"#bcbd22", "#393b79", "#637939", "#843c39",
+	"#7b4173", "#aec7e8", "#ff9896", "#98df8a",
+	"#ffbb78", "#c5b0d5", "#9edae5", "#c49c94"
 };
 #define NPALETTE ((int)(sizeof palette / sizeof palette[0]))
+/* The dash patterns, in pixels: solid, dashed, dotted, dash-dot. */
+static const double dashes[][4] = { { 0 }, { 7, 3 }, { 2, 2 }, { 8, 3, 2, 3 } };
+static const int ndash[] = { 0, 2, 2, 4 };
+#define NDASHES ((int)(sizeof ndash / sizeof ndash[0]))
 
 static const struct {
 	const char *name;
@@ -59,6 +76,9 @@ static const struct {
 	{ "legend", SVG_LEGEND },
 	{ "faces", SVG_FACES },
 	{ "edges", SVG_EDGES },
+	{ "axes", SVG_AXES },
+	{ "grid", SVG_GRID },
+	{ "scale", SVG_SCALE },
 	{ "all", SVG_ALL_LAYERS }
 };
 
@@ -328,11 +348,8 @@ text_chars(const char *s)
 
 enum sink_mode {
 	SINK_FIT,	/* grow a bounding box, in view coordinates */
-	SINK_DRAW,	/* write a path element, in pixels */
-	SINK_COUNT	/* count the pieces that fall in boxes, in pixels */
+	SINK_DRAW	/* write a path element, in pixels */
 };
-
-#define NCORNER 4
 
 /*
  * A sink takes the points of polylines (and, through sink_point, single
@@ -352,8 +369,6 @@ struct sink {
 	int npts;		/* points on the current line of d */
 	struct dm_extent clip;
 	struct dm_extent *bb;	/* SINK_FIT */
-	const struct dm_extent *box;	/* SINK_COUNT: NCORNER boxes and their counts */
-	long *hits;
 	int have_prev;
 	double prev[2];		/* last point given, unclipped */
 	int pen;		/* the path ends at prev */
@@ -440,18 +455,6 @@ sink_put(struct sink *k, int cmd, const double xy[2])
 	k->last[1] = q[1];
 }
 
-/* The segment prev-xy, counted in every box it meets. */
-static void
-count_segment(struct sink *k, const double a[2], const double b[2])
-{
-	double ca[2], cb[2];
-	int i;
-
-	for (i = 0; i < NCORNER; i++)
-		if (clip_segment(&k->box[i], a, b, ca, cb))
-			k->hits[i]++;
-}
-
 /* The next point of the polyline, already in the sink's units. */
 static void
 sink_xy(struct sink *k, const double xy[2])
@@ -465,8 +468,6 @@ sink_xy(struct sink *k, const double xy[2])
 	if (!k->have_prev) {
 		k->have_prev = 1;
 		k->pen = 0;
-	} else if (k->mode == SINK_COUNT) {
-		count_segment(k, k->prev, xy);
 	} else if (clip_segment(&k->clip, k->prev, xy, ca, cb)) {
 		if (!k->pen)
 			sink_put(k, 'M', ca);
@@ -489,7 +490,7 @@ sink_end(struct sink *k)
 	k->pen = 0;
 }
 
-/* A single point (a marker) of the world, when fitting or counting. */
+/* A single point (a marker) of the world, when fitting. */
 static void
 sink_point(struct sink *k, const double p[3])
 {
@@ -497,23 +498,7 @@ sink_point(struct sink *k, const double p[3])
 
 	sink_map(k, p, xy);
 	sink_xy(k, xy);
-	if (k->mode == SINK_COUNT)
-		count_segment(k, xy, xy);
 	sink_end(k);
-}
-
-/* A segment from world point p along the pixel vector d, when counting. */
-static void
-sink_arrow(struct sink *k, const double p[3], const double d[2])
-{
-	double a[2], b[2];
-
-	if (k->mode != SINK_COUNT)
-		return;
-	sink_map(k, p, a);
-	b[0] = a[0] + d[0];
-	b[1] = a[1] + d[1];
-	count_segment(k, a, b);
 }
 
 /* ---- sampling: a curve, or an iso-parameter line of a surface ---- */
@@ -535,7 +520,7 @@ emit_cb(void *ctx, double t, const double *xy)
 /*
  * One polyline of f into k, in k's units, by the sampler with the depths
  * and the tolerance above: a span whose control points are flat (or,
- * drawing or counting, lie beyond the clipping rectangle) is its chord,
+ * drawing, lie beyond the clipping rectangle) is its chord,
  * and a piece that stands is drawn through its middle.
  */
 static void
@@ -598,12 +583,13 @@ enum mark_kind { MARK_NONE, MARK_PAIR, MARK_DERIV, MARK_FORCE };
 
 /*
  * What a record draws.  PAIR: the curve point before the manipulation
- * (a, a square) and the target (b, a circle).  DERIV and FORCE: an arrow
- * from the drawn curve's point a along the vector b.
+ * (a, a square), the target (b, a circle) and the move's start (from: a,
+ * or for a drag the point picked).  DERIV and FORCE: an arrow from the
+ * drawn curve's point a along the vector b.
  */
 struct mark {
 	enum mark_kind kind;
-	double a[3], b[3];
+	double a[3], b[3], from[3];
 };
 
 /* Two names are the same, and two absent names too. */
@@ -657,6 +643,10 @@ record_mark(const struct dm_curve *now, const struct dm_curve *before,
 		curve_point(before, r->t, m->a);
 	else
 		curve_point(now, r->t, m->a);
+	if (r->kind == DM_REC_DRAG)
+		memcpy(m->from, r->from, sizeof m->from);
+	else
+		memcpy(m->from, m->a, sizeof m->from);
 }
 
 /* Which kinds of marks the records draw, for the legend. */
@@ -711,16 +701,14 @@ trace_points(struct sink *k, const double *P, long n)
 }
 
 /*
- * The geometry of the layers, for fitting (the bounding box) and for
- * placing the legend (what lies under each corner).  Knot ticks lie on
- * the curve; arrows count only in pixels.
+ * The geometry of the layers, for fitting (the bounding box).  Knot ticks
+ * lie on the curve; arrows, of a length in pixels, do not count.
  */
 static void
 trace(struct sink *k, const struct dm_doc *doc, int layers)
 {
 	const struct dm_curve *before;
 	struct mark m;
-	double d[2], len;
 	long a;
 	int i, j;
 
@@ -757,13 +745,7 @@ trace(struct sink *k, const struct dm_doc *doc, int layers)
 			sink_point(k, m.a);
 			if (m.kind == MARK_PAIR) {
 				sink_point(k, m.b);
-				continue;
-			}
-			pixel_dir(k->v, m.b, d);
-			if ((len = hypot(d[0], d[1])) > 0) {
-				d[0] *= ARROW_LEN / len;
-				d[1] *= ARROW_LEN / len;
-				sink_arrow(k, m.a, d);
+				sink_point(k, m.from);
 			}
 		}
 	}
@@ -837,6 +819,36 @@ colour(int i)
 	return palette[i % NPALETTE];
 }
 
+/*
+ * The stroke-dasharray attribute of object i, its lengths divided by
+ * unit (pixels per unit of the element's coordinates), into buf; "" for
+ * a solid line.
+ */
+static const char *
+dash_attr(int i, double unit, char *buf, size_t size)
+{
+	int d = i / NPALETTE % NDASHES, k;
+	size_t len;
+
+	buf[0] = '\0';
+	for (k = 0; k < ndash[d] && (len = strlen(buf)) + 2 * NUM_MAXLEN < size; k++)
+		snprintf(buf + len, size - len, "%s%s", k == 0 ? " stroke-dasharray=\"" : ",",
+		    num_text(dashes[d][k] / unit).s);
+	if (ndash[d] > 0)
+		strcat(buf, "\"");
+	return buf;
+}
+
+#define DASH_MAX	(24 + 4 * (NUM_MAXLEN + 1))
+
+static void
+put_dash(struct dm_out *o, int i)
+{
+	char buf[DASH_MAX];
+
+	out_str(o, dash_attr(i, 1, buf, sizeof buf));
+}
+
 static void
 begin_group(struct dm_out *o, const char *layer, const char *attrs)
 {
@@ -858,21 +870,30 @@ object_group(struct dm_out *o, const char *kind, int i, const char *paint)
 	out_str(o, kind);
 	out_char(o, '-');
 	out_long(o, i + 1);
+	out_char(o, '"');
 	if (paint != NULL) {
-		out_str(o, "\" ");
+		out_char(o, ' ');
 		out_str(o, paint);
 		out_str(o, "=\"");
 		out_str(o, colour(i));
+		out_char(o, '"');
+		if (strcmp(paint, "stroke") == 0)
+			put_dash(o, i);
 	}
-	out_str(o, "\">\n");
+	out_str(o, ">\n");
 }
 
-/* Element start "<path id="KIND-N" stroke="COLOUR"" into buf. */
+/*
+ * Element start "<path id="KIND-N" stroke="COLOUR"" into buf, with the
+ * object's dash pattern when dashed is set.
+ */
 static const char *
-path_open(char *buf, size_t size, const char *kind, int i)
+path_open(char *buf, size_t size, const char *kind, int i, int dashed)
 {
-	snprintf(buf, size, "<path id=\"%s-%d\" stroke=\"%s\"", kind, i + 1,
-	    colour(i));
+	char d[DASH_MAX];
+
+	snprintf(buf, size, "<path id=\"%s-%d\" stroke=\"%s\"%s", kind, i + 1,
+	    colour(i), dashed ? dash_attr(i, 1, d, sizeof d) : "");
 	return buf;
 }
 
@@ -1030,7 +1051,7 @@ draw_polygons(struct dm_out *o, const struct dm_doc *doc, const struct svg_view 
 
 		if (ob->kind == DM_OBJ_CURVE) {
 			draw_polyline(o, v, ob->curve.P, ob->curve.n, 1,
-			    path_open(open, sizeof open, "polygon", i));
+			    path_open(open, sizeof open, "polygon", i, 0));
 			continue;
 		}
 		/* the control net: rows P(a, .) and columns P(., b) */
@@ -1044,22 +1065,191 @@ draw_polygons(struct dm_out *o, const struct dm_doc *doc, const struct svg_view 
 	out_str(o, "</g>\n");
 }
 
+/* ---- exact curves: Bezier pieces in view coordinates ---- */
+
+#define CURVE_WIDTH	1.5	/* the curves' stroke, pixels */
+#define BEZ_MAXDEPTH	60	/* most halvings of a piece too large to write */
+#define BEZ_PER_LINE	4	/* pieces per line of a path's d attribute */
+
+/*
+ * An exact path being written.  Its numbers are view coordinates, which
+ * the group's matrix maps to pixels.  A piece whose control points (in
+ * pixels) all lie outside the clipping rectangle [-W, 2W] x [-H, 2H] is
+ * left out, its curve being inside their hull; one that reaches beyond
+ * [-2W, 3W] x [-2H, 3H] is halved (de Casteljau at 1/2) until its halves
+ * fit, so that a zoomed picture hands a renderer no pixel coordinate far
+ * beyond the picture.
+ */
+struct bez_path {
+	struct dm_out *o;
+	const struct svg_view *v;
+	const char *open;	/* element start, written before the first piece */
+	int opened, pen, pieces;
+	double end[2];		/* where the path ends, view coordinates */
+	struct dm_extent clip, room;
+};
+
+/* A number of an exact path: the shortest round trip, "-0" as "0". */
 static void
-draw_curves(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v)
+put_exact(struct dm_out *o, double x)
+{
+	out_num(o, x + 0.0);
+}
+
+static void
+bez_point(struct bez_path *bp, const double q[2])
+{
+	out_char(bp->o, ' ');
+	put_exact(bp->o, q[0]);
+	out_char(bp->o, ' ');
+	put_exact(bp->o, q[1]);
+}
+
+/* The piece of degree p with control points q (view coordinates). */
+static void
+bez_piece(struct bez_path *bp, double q[][2], int p, int depth)
+{
+	static const char cmd[] = "?LQC";
+	struct dm_extent box = { { 0 }, { 0 }, 0 };
+	const struct svg_view *v = bp->v;
+	double px[2], l[4][2], r[4][2];
+	int k, j;
+
+	for (k = 0; k <= p; k++) {
+		px[0] = 0.5 * v->width + v->scale * (q[k][0] - 0.5 * (v->x0 + v->x1));
+		px[1] = 0.5 * v->height - v->scale * (q[k][1] - 0.5 * (v->y0 + v->y1));
+		extent_add(&box, 2, px, 1, 2);
+	}
+	if (box.hi[0] < bp->clip.lo[0] || box.lo[0] > bp->clip.hi[0] ||
+	    box.hi[1] < bp->clip.lo[1] || box.lo[1] > bp->clip.hi[1]) {
+		bp->pen = 0;
+		return;
+	}
+	if (depth < BEZ_MAXDEPTH && !(box.lo[0] >= bp->room.lo[0] &&
+	    box.hi[0] <= bp->room.hi[0] && box.lo[1] >= bp->room.lo[1] &&
+	    box.hi[1] <= bp->room.hi[1])) {
+		/* de Casteljau's triangle: its left edge is l, its right edge r */
+		for (k = 0; k <= p; k++) {
+			for (j = 0; j < 2; j++) {
+				l[k][j] = q[0][j];
+				r[p - k][j] = q[p - k][j];
+			}
+			for (j = 0; j < p - k; j++) {
+				q[j][0] = 0.5 * (q[j][0] + q[j + 1][0]);
+				q[j][1] = 0.5 * (q[j][1] + q[j + 1][1]);
+			}
+		}
+		bez_piece(bp, l, p, depth + 1);
+		bez_piece(bp, r, p, depth + 1);
+		return;
+	}
+	if (!bp->opened) {
+		out_str(bp->o, bp->open);
+		out_str(bp->o, " d=\"M");
+		bez_point(bp, q[0]);
+		bp->opened = 1;
+	} else if (!bp->pen || bp->end[0] != q[0][0] || bp->end[1] != q[0][1]) {
+		out_str(bp->o, ++bp->pieces % BEZ_PER_LINE == 0 ? "\nM" : " M");
+		bez_point(bp, q[0]);
+	}
+	out_char(bp->o, ++bp->pieces % BEZ_PER_LINE == 0 ? '\n' : ' ');
+	out_char(bp->o, cmd[p]);
+	for (k = 1; k <= p; k++)
+		bez_point(bp, q[k]);
+	bp->end[0] = q[p][0];
+	bp->end[1] = q[p][1];
+	bp->pen = 1;
+}
+
+/*
+ * Curve i written exactly: 0, or 1 when it cannot be (rational, of a
+ * degree above 3, or its Bezier points beyond DM_MAXCP), -1 with e filled
+ * when memory runs out.  A linear map takes a Bezier curve to the Bezier
+ * curve of the mapped control points, so that the projected control
+ * points of its pieces make the projected curve exactly.  The stroke's
+ * width and dashes are given in the path's units, 1/s of a pixel, so that
+ * the matrix makes them the pixels of the other curves' (the SVG 1.1 way:
+ * librsvg, for one, ignores vector-effect).  O(n p^2).
+ */
+static int
+exact_curve(struct dm_out *o, const struct svg_view *v, const struct dm_doc *doc,
+    int i, struct dm_err *e)
+{
+	const struct dm_curve *c = &doc->obj[i].curve;
+	struct dm_curve bz;
+	struct bez_path bp;
+	struct dm_err e2;
+	char open[160 + 7 * NUM_MAXLEN + DASH_MAX], num[7][NUM_MAXLEN + 1], d[DASH_MAX];
+	double q[4][2], m[6];
+	int j, k, np;
+
+	if (c->rational || c->p > 3)
+		return 1;
+	if (knot_bezier(c, &bz, &e2) < 0) {
+		if (e2.cls != DM_ENOMEM)
+			return 1;
+		*e = e2;
+		return -1;
+	}
+	/* px = s X + (W/2 - s cx), py = -s Y + (H/2 + s cy) */
+	m[0] = v->scale;
+	m[1] = m[2] = 0;
+	m[3] = -v->scale;
+	m[4] = 0.5 * v->width - v->scale * (0.5 * (v->x0 + v->x1));
+	m[5] = 0.5 * v->height + v->scale * (0.5 * (v->y0 + v->y1));
+	for (k = 0; k < 6; k++)
+		num_format(num[k], m[k] + 0.0);
+	num_format(num[6], CURVE_WIDTH / v->scale);
+	snprintf(open, sizeof open, "<g transform=\"matrix(%s %s %s %s %s %s)\">\n"
+	    "<path id=\"curve-%d\" stroke=\"%s\" stroke-width=\"%s\"%s",
+	    num[0], num[1], num[2], num[3], num[4], num[5], i + 1, colour(i), num[6],
+	    dash_attr(i, v->scale, d, sizeof d));
+	memset(&bp, 0, sizeof bp);
+	bp.o = o;
+	bp.v = v;
+	bp.open = open;
+	for (k = 0; k < 2; k++) {
+		double side = k == 0 ? v->width : v->height;
+
+		bp.clip.lo[k] = -side;
+		bp.clip.hi[k] = 2 * side;
+		bp.room.lo[k] = -2 * side;
+		bp.room.hi[k] = 3 * side;
+	}
+	np = (bz.n - 1) / bz.p;
+	for (j = 0; j < np; j++) {
+		for (k = 0; k <= bz.p; k++)
+			svg_project(v, bz.P + 4 * (bz.p * j + k), q[k]);
+		bez_piece(&bp, q, bz.p, 0);
+	}
+	if (bp.opened)
+		out_str(o, "\"/>\n</g>\n");
+	curve_free(&bz);
+	return 0;
+}
+
+static int
+draw_curves(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v,
+    struct dm_err *e)
 {
 	struct sink k;
-	char open[64];
-	int i;
+	char open[64 + DASH_MAX];
+	int i, r;
 
 	begin_group(o, "curve", "fill=\"none\" stroke-width=\"1.5\" "
 	    "stroke-linejoin=\"round\"");
 	for (i = 0; i < doc->nobj; i++) {
 		if (doc->obj[i].kind != DM_OBJ_CURVE)
 			continue;
-		sink_draw(&k, v, o, path_open(open, sizeof open, "curve", i));
+		if ((r = exact_curve(o, v, doc, i, e)) < 0)
+			return -1;
+		if (r == 0)
+			continue;
+		sink_draw(&k, v, o, path_open(open, sizeof open, "curve", i, 1));
 		sample_curve(&doc->obj[i].curve, &k);
 	}
 	out_str(o, "</g>\n");
+	return 0;
 }
 
 /* Ticks across the curve at its distinct knots in the domain. */
@@ -1153,14 +1343,17 @@ draw_constraints(struct dm_out *o, const struct dm_doc *doc, const struct svg_vi
 		object_group(o, "constraints", i, NULL);
 		for (j = 0; j < ob->nrec; j++) {
 			record_mark(&ob->curve, before, &ob->rec[j], &m);
-			svg_pixel(v, m.a, a);
 			if (m.kind == MARK_PAIR) {
+				/* the move first: the marks over its ends */
+				svg_pixel(v, m.from, a);
 				svg_pixel(v, m.b, b);
 				if (hypot(b[0] - a[0], b[1] - a[1]) > MARK_HALF)
 					draw_segment(o, "move", a, b, "#808080");
+				svg_pixel(v, m.a, a);
 				draw_square(o, a, col);
 				draw_circle(o, b, TARGET_R, "target", col, NULL);
 			} else {
+				svg_pixel(v, m.a, a);
 				pixel_dir(v, m.b, b);
 				draw_arrow(o, m.kind == MARK_DERIV ? "deriv" : "force",
 				    a, b, ARROW_LEN, m.kind == MARK_DERIV ? col : "#404040");
@@ -1171,16 +1364,189 @@ draw_constraints(struct dm_out *o, const struct dm_doc *doc, const struct svg_vi
 	out_str(o, "</g>\n");
 }
 
-#define LEGEND_GAP	8.0	/* from the picture's edge */
+/* ---- the frame: axes, grid, scale bar, title and legend ---- */
+
+#define TICK_MINPX	48.0	/* least distance of two ticks, pixels */
+#define TICK_LEN	5.0
+#define LABEL_SIZE	11.0	/* tick labels' font size */
+#define LABEL_CHAR	6.5	/* an estimate of a character's width at 11 px */
+#define NAME_ROW	16.0	/* an axis name's row */
+#define TITLE_ROW	28.0
+#define SCALE_ROW	24.0
+#define FRAME_PAD	8.0	/* to the picture's edges */
+#define GRID_GREY	"#e4e4e4"
+#define LEGEND_GAP	12.0	/* between the plot and the legend */
 #define LEGEND_LINE	16.0
 #define LEGEND_CHAR	7.0	/* an estimate of a character's width at 12 px */
 #define LEGEND_MAX	24	/* objects named in the legend; then "and N more" */
-#define LEGEND_PAD	6.0	/* drawing this close to the box counts as under it */
+#define LEGEND_WEIGHTS	3	/* weights named in a label; then "..." */
+#define WEIGHT_TOL	1e-6	/* relative: a weight this near the default is it */
+
+struct legend {
+	int nshow;		/* objects named */
+	int rows;
+	int seen;		/* marks in the key */
+	double x, y, w, h;	/* the box, in the picture */
+};
+
+/*
+ * The picture around the plot.  Ticks are at the multiples k step of the
+ * view coordinates the plot shows, for k in [kx0, kx1] across and [ky0,
+ * ky1] up; step = m 10^e10, m in {1, 2, 5}.
+ */
+struct frame {
+	double step;		/* 0: no ticks */
+	int m, e10;
+	long kx0, kx1, ky0, ky1;
+	const char *xname, *yname;	/* the model axes the screen's are, or NULL */
+	double ox, oy;		/* the plot's top left corner in the picture */
+	double below;		/* the axes' rows under the plot */
+	int width, height;	/* the picture */
+	struct legend lg;
+};
+
+/* 10^k, exactly for 0 <= k <= 22. */
+static double
+ten(int k)
+{
+	double x = 1;
+
+	if (k > 22)
+		return pow(10, k);
+	while (k-- > 0)
+		x *= 10;
+	return x;
+}
+
+/* q 10^e, correctly rounded when q and 10^|e| are exact. */
+static double
+decimal(double q, int e)
+{
+	return e >= 0 ? q * ten(e) : q / ten(-e);
+}
+
+/* The label of tick k: k step in the shortest text, "0.3" for 3 10^-1. */
+static int
+tick_text(const struct frame *f, long k, char buf[NUM_MAXLEN + 1])
+{
+	return num_format(buf, decimal((double)k * f->m, f->e10) + 0.0);
+}
+
+/* Ticks k step within [lo, hi], allowing for rounding at the ends. */
+static int
+tick_range(double lo, double hi, double step, long *k0, long *k1)
+{
+	double a = ceil(lo / step - 1e-9), b = floor(hi / step + 1e-9);
+
+	if (!(fabs(a) < 1e15 && fabs(b) < 1e15) || a > b)
+		return -1;
+	*k0 = (long)a;
+	*k1 = (long)b;
+	return 0;
+}
+
+/*
+ * The tick step: the least 1, 2 or 5 times a power of ten that puts the
+ * ticks TICK_MINPX apart (one step for both axes, which share the scale)
+ * and leaves the widest label across room.
+ */
+static void
+frame_ticks(struct frame *f, const struct svg_view *v)
+{
+	static const int mant[3] = { 1, 2, 5 };
+	char buf[NUM_MAXLEN + 1];
+	double box[4], want = TICK_MINPX / v->scale, l;
+	int e0, i, chars;
+	long k;
+
+	f->step = 0;
+	if (!(want > 0 && want < 1e300 && want > 1e-300))
+		return;
+	svg_shown(v, box);
+	e0 = (int)floor(log10(want));
+	for (i = 0; i < 12; i++) {
+		f->m = mant[i % 3];
+		f->e10 = e0 + i / 3;
+		f->step = decimal(f->m, f->e10);
+		if (f->step * v->scale < TICK_MINPX * (1 - 1e-12))
+			continue;
+		if (tick_range(box[0], box[2], f->step, &f->kx0, &f->kx1) < 0)
+			f->kx0 = 1, f->kx1 = 0;
+		if (tick_range(box[1], box[3], f->step, &f->ky0, &f->ky1) < 0)
+			f->ky0 = 1, f->ky1 = 0;
+		chars = 0;
+		for (k = f->kx0; k <= f->kx1; k++)
+			if ((l = tick_text(f, k, buf)) > chars)
+				chars = (int)l;
+		if (chars * LABEL_CHAR + 8 <= f->step * v->scale)
+			return;
+	}
+	f->step = 0;
+}
+
+/* "x" when d is the model's x axis, "-x" when it is the opposite, ... */
+static const char *
+axis_name(const double d[3])
+{
+	static const char *const names[2][3] = { { "x", "y", "z" }, { "-x", "-y", "-z" } };
+	int i;
+
+	for (i = 0; i < 3; i++)
+		if (fabs(d[i]) == 1 && d[(i + 1) % 3] == 0 && d[(i + 2) % 3] == 0)
+			return names[d[i] < 0][i];
+	return NULL;
+}
+
+/*
+ * " (w3 = 3.9)" after the label of curve i for the weights its
+ * constraints carry that differ from their defaults, the weight of the
+ * before curve at T (what dmsolve(1) takes when none is given);
+ * " (default weights)" when every weight carried is the default.
+ * Constraints are counted from 1, forces not, as dmsolve -W counts them.
+ */
+static void
+weights_label(const struct dm_doc *doc, int i, char *buf, size_t size)
+{
+	const struct dm_object *ob = &doc->obj[i];
+	const struct dm_curve *before = before_curve(doc, i);
+	size_t len = strlen(buf);
+	double t, w0;
+	int j, n = 0, given = 0, named = 0;
+
+	for (j = 0; j < ob->nrec; j++) {
+		const struct dm_record *r = &ob->rec[j];
+
+		if (r->kind == DM_REC_FORCE)
+			continue;
+		n++;
+		if (!r->has_w)
+			continue;
+		given++;
+		t = r->kind == DM_REC_DRAG ? curve_invert(before, r->from, NULL) : r->t;
+		w0 = curve_weight(before, t);
+		if (fabs(r->w - w0) <= WEIGHT_TOL * fabs(w0))
+			continue;
+		if (len + 1 >= size)
+			return;
+		if (named == LEGEND_WEIGHTS) {
+			snprintf(buf + len, size - len, ", ...");
+			len = strlen(buf);
+			break;
+		}
+		snprintf(buf + len, size - len, "%sw%d = %s", named ? ", " : " (", n,
+		    num_text(r->w).s);
+		len = strlen(buf);
+		named++;
+	}
+	if (len + 1 < size && (named || given))
+		snprintf(buf + len, size - len, named ? ")" : " (default weights)");
+}
 
 /*
  * The legend's label: the name, or "curve 3" / "surface 3" for an object
  * without one; " (before)" after a curve that a later curve of the same
- * name follows, the curve that before_curve finds for it.
+ * name follows, the curve that before_curve finds for it; then the
+ * weights (weights_label).
  */
 static const char *
 object_label(const struct dm_doc *doc, int i, char *buf, size_t size)
@@ -1202,21 +1568,18 @@ object_label(const struct dm_doc *doc, int i, char *buf, size_t size)
 		snprintf(buf, size, "%s%s", name, suffix);
 	else
 		snprintf(buf, size, "%s %d%s", kind, i + 1, suffix);
+	if (ob->kind == DM_OBJ_CURVE)
+		weights_label(doc, i, buf, size);
 	return buf;
 }
 
-struct legend {
-	int nshow;		/* objects named */
-	int rows;
-	int seen;		/* marks in the key */
-	double x, y, w, h;	/* the box */
-};
+#define LABEL_MAX	(DM_MAXNAME + 64 + LEGEND_WEIGHTS * (NUM_MAXLEN + 16))
 
 /* The legend's size, or 0 rows when it has nothing to say. */
 static void
 legend_layout(const struct dm_doc *doc, int seen, struct legend *lg)
 {
-	char buf[DM_MAXNAME + 64];
+	char buf[LABEL_MAX];
 	int i, c, chars = 10;
 
 	lg->seen = seen;
@@ -1232,36 +1595,192 @@ legend_layout(const struct dm_doc *doc, int seen, struct legend *lg)
 }
 
 /*
- * Put the legend in the corner (top left, top right, bottom left, bottom
- * right: the first of the best) over which the fewest pieces of the
- * drawing pass, so that it hides as little as it can.
+ * Where everything goes: the plot at (ox, oy), the y labels to its left,
+ * the title above, the x labels and the scale bar below, the legend to
+ * its right, and the picture just large enough for them.
  */
 static void
-legend_place(struct legend *lg, const struct dm_doc *doc, const struct svg_view *v,
-    int layers)
+frame_layout(struct frame *f, const struct dm_doc *doc, const struct svg_view *v,
+    int layers, const char *title)
 {
-	struct dm_extent box[NCORNER];
-	long hits[NCORNER] = { 0, 0, 0, 0 };
-	struct sink k;
-	int i, best = 0;
+	char buf[NUM_MAXLEN + 1];
+	double left = 0, top = 0, right = 0, below = 0, l;
+	int chars = 0;
+	long k;
 
-	for (i = 0; i < NCORNER; i++) {
-		box[i].lo[0] = i % 2 == 0 ? LEGEND_GAP : v->width - LEGEND_GAP - lg->w;
-		box[i].lo[1] = i < 2 ? LEGEND_GAP : v->height - LEGEND_GAP - lg->h;
-		box[i].hi[0] = box[i].lo[0] + lg->w + LEGEND_PAD;
-		box[i].hi[1] = box[i].lo[1] + lg->h + LEGEND_PAD;
-		box[i].lo[0] -= LEGEND_PAD;
-		box[i].lo[1] -= LEGEND_PAD;
+	memset(f, 0, sizeof *f);
+	if (layers & (SVG_AXES | SVG_GRID | SVG_SCALE))
+		frame_ticks(f, v);
+	if (layers & SVG_AXES) {
+		for (k = f->ky0; f->step > 0 && k <= f->ky1; k++)
+			if ((l = tick_text(f, k, buf)) > chars)
+				chars = (int)l;
+		f->xname = axis_name(v->r);
+		f->yname = axis_name(v->u);
+		left = FRAME_PAD + (f->yname ? NAME_ROW : 0) + chars * LABEL_CHAR +
+		    TICK_LEN + 4;
+		below = TICK_LEN + 4 + LABEL_SIZE + (f->xname ? NAME_ROW : 0);
+		top = FRAME_PAD;
+		right = 4 * LABEL_CHAR;
 	}
-	sink_init(&k, SINK_COUNT, v, 1.0);
-	k.box = box;
-	k.hits = hits;
-	trace(&k, doc, layers);
-	for (i = 1; i < NCORNER; i++)
-		if (hits[i] < hits[best])
-			best = i;
-	lg->x = box[best].lo[0] + LEGEND_PAD;
-	lg->y = box[best].lo[1] + LEGEND_PAD;
+	f->below = below;
+	if ((layers & SVG_SCALE) && f->step > 0)
+		below += SCALE_ROW;
+	if (below > 0)
+		below += FRAME_PAD / 2;
+	if (title != NULL)
+		top = TITLE_ROW;
+	f->lg.rows = 0;
+	if (layers & SVG_LEGEND) {
+		legend_layout(doc, layers & SVG_CONSTRAINTS ? marks_seen(doc) : 0, &f->lg);
+		if (f->lg.rows > 0)
+			right = LEGEND_GAP + f->lg.w + FRAME_PAD;
+	}
+	f->ox = ceil(left);
+	f->oy = ceil(top);
+	f->width = (int)ceil(f->ox + v->width + right);
+	f->height = (int)ceil(f->oy + v->height + below);
+	f->lg.x = f->ox + v->width + LEGEND_GAP;
+	f->lg.y = f->oy;
+	if (f->lg.rows > 0 && f->height < f->lg.y + f->lg.h + FRAME_PAD)
+		f->height = (int)ceil(f->lg.y + f->lg.h + FRAME_PAD);
+}
+
+/* View coordinates to plot pixels, one axis: 0 across, 1 up. */
+static double
+plot_px(const struct svg_view *v, int axis, double x)
+{
+	if (axis == 0)
+		return 0.5 * v->width + v->scale * (x - 0.5 * (v->x0 + v->x1));
+	return 0.5 * v->height - v->scale * (x - 0.5 * (v->y0 + v->y1));
+}
+
+static void
+put_line(struct dm_out *o, const char *cls, double x1, double y1, double x2, double y2)
+{
+	double a[2] = { x1, y1 }, b[2] = { x2, y2 };
+
+	draw_segment(o, cls, a, b, NULL);
+}
+
+/* A text element at (x, y), anchored, with its class. */
+static void
+put_label(struct dm_out *o, const char *cls, double x, double y, const char *anchor,
+    const char *s)
+{
+	out_str(o, "<text class=\"");
+	out_str(o, cls);
+	out_char(o, '"');
+	put_attr(o, "x", x);
+	put_attr(o, "y", y);
+	if (anchor != NULL) {
+		out_str(o, " text-anchor=\"");
+		out_str(o, anchor);
+		out_char(o, '"');
+	}
+	out_char(o, '>');
+	put_text(o, s);
+	out_str(o, "</text>\n");
+}
+
+static void
+draw_grid(struct dm_out *o, const struct frame *f, const struct svg_view *v)
+{
+	double x;
+	long k;
+
+	begin_group(o, "grid", "fill=\"none\" stroke=\"" GRID_GREY "\" stroke-width=\"1\"");
+	for (k = f->kx0; k <= f->kx1; k++) {
+		x = plot_px(v, 0, (double)k * f->step);
+		put_line(o, "grid-x", x, 0, x, v->height);
+	}
+	for (k = f->ky0; k <= f->ky1; k++) {
+		x = plot_px(v, 1, (double)k * f->step);
+		put_line(o, "grid-y", 0, x, v->width, x);
+	}
+	out_str(o, "</g>\n");
+}
+
+/* The plot's frame, the ticks out of it, their labels and the axes' names. */
+static void
+draw_axes(struct dm_out *o, const struct frame *f, const struct svg_view *v)
+{
+	char buf[NUM_MAXLEN + 1];
+	double x, W = v->width, H = v->height;
+	long k;
+
+	begin_group(o, "axes", "fill=\"none\" stroke=\"#000000\" stroke-width=\"1\"");
+	out_str(o, "<rect class=\"frame\" x=\"0\" y=\"0\"");
+	put_attr(o, "width", W);
+	put_attr(o, "height", H);
+	out_str(o, "/>\n");
+	for (k = f->kx0; f->step > 0 && k <= f->kx1; k++) {
+		x = plot_px(v, 0, (double)k * f->step);
+		put_line(o, "tick-x", x, H, x, H + TICK_LEN);
+	}
+	for (k = f->ky0; f->step > 0 && k <= f->ky1; k++) {
+		x = plot_px(v, 1, (double)k * f->step);
+		put_line(o, "tick-y", 0, x, -TICK_LEN, x);
+	}
+	out_str(o, "<g fill=\"#000000\" stroke=\"none\" font-family=\"sans-serif\" "
+	    "font-size=\"11\">\n");
+	for (k = f->kx0; f->step > 0 && k <= f->kx1; k++) {
+		tick_text(f, k, buf);
+		put_label(o, "label-x", plot_px(v, 0, (double)k * f->step),
+		    H + TICK_LEN + 3 + LABEL_SIZE - 1, "middle", buf);
+	}
+	for (k = f->ky0; f->step > 0 && k <= f->ky1; k++) {
+		tick_text(f, k, buf);
+		put_label(o, "label-y", -TICK_LEN - 3, plot_px(v, 1, (double)k * f->step) + 4,
+		    "end", buf);
+	}
+	if (f->xname)
+		put_label(o, "name-x", W / 2, f->below - 3 + H, "middle", f->xname);
+	if (f->yname) {
+		x = -(f->ox - FRAME_PAD - NAME_ROW / 2 - 4);
+		out_str(o, "<text class=\"name-y\"");
+		put_attr(o, "x", x);
+		put_attr(o, "y", H / 2);
+		out_str(o, " text-anchor=\"middle\" transform=\"rotate(-90 ");
+		put_px(o, x);
+		out_char(o, ' ');
+		put_px(o, H / 2);
+		out_str(o, ")\">");
+		put_text(o, f->yname);
+		out_str(o, "</text>\n");
+	}
+	out_str(o, "</g>\n</g>\n");
+}
+
+/* A bar of one tick step under the plot, at its left, and its length. */
+static void
+draw_scale(struct dm_out *o, const struct frame *f, const struct svg_view *v)
+{
+	char buf[NUM_MAXLEN + 1];
+	double y = v->height + f->below + SCALE_ROW / 2 + 2, len = f->step * v->scale;
+
+	begin_group(o, "scale", "fill=\"none\" stroke=\"#000000\" stroke-width=\"1.5\"");
+	put_line(o, "bar", 0, y, len, y);
+	put_line(o, "bar-end", 0, y - 4, 0, y + 4);
+	put_line(o, "bar-end", len, y - 4, len, y + 4);
+	tick_text(f, 1, buf);
+	out_str(o, "<g fill=\"#000000\" stroke=\"none\" font-family=\"sans-serif\" "
+	    "font-size=\"11\">\n");
+	put_label(o, "bar-length", len + 6, y + 4, NULL, buf);
+	out_str(o, "</g>\n</g>\n");
+}
+
+static void
+draw_title(struct dm_out *o, const struct frame *f, const struct svg_view *v,
+    const char *title)
+{
+	out_str(o, "<text id=\"title\"");
+	put_attr(o, "x", f->ox + 0.5 * v->width);
+	put_attr(o, "y", 19);
+	out_str(o, " text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"14\" "
+	    "fill=\"#000000\">");
+	put_text(o, title);
+	out_str(o, "</text>\n");
 }
 
 static void
@@ -1281,7 +1800,7 @@ draw_legend(struct dm_out *o, const struct dm_doc *doc, const struct legend *lg)
 	static const char *const marks[] = { "before", "target", "derivative", "force" };
 	static const int bits[] = { SEEN_PAIR, SEEN_PAIR, SEEN_DERIV, SEEN_FORCE };
 	static const double east[2] = { 1, 0 };
-	char buf[DM_MAXNAME + 64];
+	char buf[LABEL_MAX];
 	double y, a[2], b[2];
 	int i;
 
@@ -1292,7 +1811,7 @@ draw_legend(struct dm_out *o, const struct dm_doc *doc, const struct legend *lg)
 	put_attr(o, "y", lg->y);
 	put_attr(o, "width", lg->w);
 	put_attr(o, "height", lg->h);
-	out_str(o, " fill=\"#ffffff\" fill-opacity=\"0.85\" stroke=\"#c0c0c0\"/>\n");
+	out_str(o, " fill=\"#ffffff\" stroke=\"#c0c0c0\"/>\n");
 	y = lg->y + 4 + LEGEND_LINE / 2;
 	for (i = 0; i < lg->nshow; i++, y += LEGEND_LINE) {
 		out_str(o, "<line");
@@ -1302,7 +1821,9 @@ draw_legend(struct dm_out *o, const struct dm_doc *doc, const struct legend *lg)
 		put_attr(o, "y2", y);
 		out_str(o, " stroke=\"");
 		out_str(o, colour(i));
-		out_str(o, "\" stroke-width=\"2\"/>\n");
+		out_char(o, '"');
+		put_dash(o, i);
+		out_str(o, " stroke-width=\"2\"/>\n");
 		legend_text(o, lg, y, object_label(doc, i, buf, sizeof buf));
 	}
 	if (doc->nobj > lg->nshow) {
@@ -1333,47 +1854,78 @@ draw_legend(struct dm_out *o, const struct dm_doc *doc, const struct legend *lg)
 
 /* The XML declaration, the svg element and the white background. */
 static void
-begin_svg(struct dm_out *o, const struct svg_view *v)
+begin_svg(struct dm_out *o, int width, int height)
 {
 	out_str(o, "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n");
 	out_str(o, "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"");
-	out_long(o, v->width);
+	out_long(o, width);
 	out_str(o, "\" height=\"");
-	out_long(o, v->height);
+	out_long(o, height);
 	out_str(o, "\" viewBox=\"0 0 ");
-	out_long(o, v->width);
+	out_long(o, width);
 	out_char(o, ' ');
-	out_long(o, v->height);
+	out_long(o, height);
 	out_str(o, "\">\n");
 	out_str(o, "<rect id=\"background\" x=\"0\" y=\"0\" width=\"100%\" "
 	    "height=\"100%\" fill=\"#ffffff\"/>\n");
 }
 
 void
-svg_write(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v,
-    int layers)
+svg_shown(const struct svg_view *v, double box[4])
 {
-	struct legend lg;
+	double hw = 0.5 * v->width / v->scale, hh = 0.5 * v->height / v->scale;
+	double cx = 0.5 * (v->x0 + v->x1), cy = 0.5 * (v->y0 + v->y1);
 
-	legend_layout(doc, layers & SVG_CONSTRAINTS ? marks_seen(doc) : 0, &lg);
-	if ((layers & SVG_LEGEND) && lg.rows > 0)
-		legend_place(&lg, doc, v, layers);
-	begin_svg(o, v);
+	box[0] = cx - hw;
+	box[1] = cy - hh;
+	box[2] = cx + hw;
+	box[3] = cy + hh;
+}
+
+int
+svg_write(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v,
+    int layers, const char *title, struct dm_err *e)
+{
+	struct frame f;
+
+	frame_layout(&f, doc, v, layers, title);
+	begin_svg(o, f.width, f.height);
+	/* the drawing is clipped to the plot, the frame around it is not */
+	out_str(o, "<defs><clipPath id=\"plot-clip\"><rect x=\"0\" y=\"0\"");
+	put_attr(o, "width", v->width);
+	put_attr(o, "height", v->height);
+	out_str(o, "/></clipPath></defs>\n<g id=\"plot\" transform=\"translate(");
+	out_long(o, (long)f.ox);
+	out_char(o, ' ');
+	out_long(o, (long)f.oy);
+	out_str(o, ")\">\n");
+	if ((layers & SVG_GRID) && f.step > 0)
+		draw_grid(o, &f, v);
+	out_str(o, "<g clip-path=\"url(#plot-clip)\">\n");
 	if (layers & SVG_SURFACE)
 		draw_surfaces(o, doc, v);
 	if (layers & SVG_POLYGON)
 		draw_polygons(o, doc, v);
-	if (layers & SVG_CURVE)
-		draw_curves(o, doc, v);
+	if ((layers & SVG_CURVE) && draw_curves(o, doc, v, e) < 0)
+		return -1;
 	if (layers & SVG_KNOTS)
 		draw_knots(o, doc, v);
 	if (layers & SVG_POINTS)
 		draw_points(o, doc, v);
 	if (layers & SVG_CONSTRAINTS)
 		draw_constraints(o, doc, v);
-	if ((layers & SVG_LEGEND) && lg.rows > 0)
-		draw_legend(o, doc, &lg);
+	out_str(o, "</g>\n");
+	if (layers & SVG_AXES)
+		draw_axes(o, &f, v);
+	if ((layers & SVG_SCALE) && f.step > 0)
+		draw_scale(o, &f, v);
+	out_str(o, "</g>\n");
+	if (title != NULL)
+		draw_title(o, &f, v, title);
+	if ((layers & SVG_LEGEND) && f.lg.rows > 0)
+		draw_legend(o, doc, &f.lg);
 	out_str(o, "</svg>\n");
+	return 0;
 }
 
 /* ---- an OBJ mesh ---- */
@@ -1556,7 +2108,7 @@ svg_mesh_write(struct dm_out *o, const struct svg_mesh *sm, const struct svg_vie
 {
 	long i;
 
-	begin_svg(o, v);
+	begin_svg(o, v->width, v->height);
 	if (layers & SVG_MESH_LAYERS) {
 		if ((layers & SVG_MESH_LAYERS) == SVG_FACES)
 			begin_group(o, "faces", "stroke-width=\"0.5\" stroke-linejoin=\"round\"");

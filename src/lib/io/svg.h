@@ -19,7 +19,9 @@
  *	s  = min((W - 2m) / (x1 - x0), (H - 2m) / (y1 - y0))
  *
  * where the margin m is 0 for a window given with -b and 0.05 min(W, H)
- * for the fitted window, the bounding box of what is drawn.
+ * for the fitted window, the bounding box of what is drawn.  W x H is the
+ * plot, the drawing's area; the picture puts the axes' labels, the title,
+ * the scale bar and the legend around it, outside (svg_write).
  */
 #ifndef DM_SVG_H
 #define DM_SVG_H
@@ -39,11 +41,15 @@ enum svg_layer {
 	SVG_CONSTRAINTS = 1 << 5,	/* constraint and force records */
 	SVG_LEGEND = 1 << 6,		/* names and colours */
 	SVG_FACES = 1 << 7,		/* an OBJ mesh's faces, shaded */
-	SVG_EDGES = 1 << 8		/* an OBJ mesh's edges */
+	SVG_EDGES = 1 << 8,		/* an OBJ mesh's edges */
+	SVG_AXES = 1 << 9,		/* the plot's frame, ticks and labels */
+	SVG_GRID = 1 << 10,		/* lines across the plot at the ticks */
+	SVG_SCALE = 1 << 11		/* a bar of one tick step, below the plot */
 };
-#define SVG_ALL_LAYERS		0x1ff
+#define SVG_ALL_LAYERS		0xfff
 #define SVG_MESH_LAYERS		(SVG_FACES | SVG_EDGES)
-#define SVG_DEFAULT_LAYERS	(SVG_SURFACE | SVG_CURVE | SVG_CONSTRAINTS | SVG_LEGEND)
+#define SVG_DEFAULT_LAYERS	(SVG_SURFACE | SVG_CURVE | SVG_CONSTRAINTS | SVG_LEGEND | \
+				    SVG_AXES)
 
 #define SVG_MAXSIZE	20000	/* largest picture side, in pixels */
 
@@ -78,9 +84,27 @@ void svg_pixel(const struct svg_view *v, const double p[3], double px[2]);
  */
 void svg_fit(struct svg_view *v, const struct dm_doc *doc, int layers);
 
-/* Write the picture of doc. */
-void svg_write(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v,
-    int layers);
+/*
+ * The window that -b would need to draw the picture of v as it is: the
+ * view coordinates that the plot's edges show, [cx - W/2s, cx + W/2s] x
+ * [cy - H/2s, cy + H/2s] about the window's centre (cx, cy).  Two pictures
+ * drawn with the same such box (or the union of two) and the same size
+ * share one transform.  O(1).
+ */
+void svg_shown(const struct svg_view *v, double box[4]);
+
+/*
+ * Write the picture of doc, titled title (NULL for none): the plot of v
+ * (W x H pixels) inside a picture that is larger by the margins the axes'
+ * labels, the title, the scale bar and the legend need, to the left, above,
+ * below and to the right of it, so that nothing covers the drawing.
+ * Curves of degree <= 3 that are not rational are written exactly, as the
+ * lines, quadratic or cubic Bezier pieces of their spans (knot_bezier) in
+ * view coordinates under one matrix; the others are sampled.  -1 with e
+ * filled when memory runs out.  O(size of doc + samples).
+ */
+int svg_write(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v,
+    int layers, const char *title, struct dm_err *e);
 
 /*
  * An OBJ mesh seen along the view's d (dmsvg(1)): its faces that face
