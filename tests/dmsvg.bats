@@ -35,11 +35,16 @@ point_of() {
 }
 
 @test "dmsvg: the picture is well-formed XML with an svg root" {
-	"$BIN/dmsvg" -l all "$T/helix.dm" > "$T/h.svg"
+	"$BIN/dmsvg" -l all -T 'a <title> & more' "$T/helix.dm" > "$T/h.svg"
 	$CHECK xml "$T/h.svg"
 	if command -v xmllint >/dev/null; then xmllint --noout "$T/h.svg"; fi
-	grep -q '<svg xmlns="http://www.w3.org/2000/svg" version="1.1" width="640" height="480"' "$T/h.svg"
 	grep -q 'font-family="sans-serif"' "$T/h.svg"
+	$CHECK text "$T/h.svg" title 'a <title> & more'
+	# without a frame the picture is the plot, -s's size
+	"$BIN/dmsvg" -l curve "$T/helix.dm" > "$T/c.svg"
+	$CHECK xml "$T/c.svg"
+	grep -q '<svg xmlns="http://www.w3.org/2000/svg" version="1.1" width="640" height="480"' "$T/c.svg"
+	grep -q '<g id="plot" transform="translate(0 0)">' "$T/c.svg"
 }
 
 @test "dmsvg: a 3D curve at -v 30,40 in a -b window lies on dmeval's curve within 0.25 px" {
@@ -265,15 +270,36 @@ s.hausdorff(svg, ref, 0.3, "surface-1")
 	$CHECK text "$T/n.svg" layer-legend 'curve 2'
 }
 
-@test "dmsvg: the legend goes to a corner the drawing leaves free" {
+# "OX OY" of the plot's corner in the picture, "W H" of the picture
+plot_at() {
+	sed -n 's/^<g id="plot" transform="translate(\([0-9]*\) \([0-9]*\))">$/\1 \2/p' "$1"
+}
+picture_size() {
+	sed -n 's/^<svg .* width="\([0-9]*\)" height="\([0-9]*\)" .*/\1 \2/p' "$1"
+}
+
+@test "dmsvg: the legend and the axes' labels lie outside the plot, which keeps -s's size" {
 	printf 'curve down\ndegree 1\ncp 0 1 0\ncp 1 0 0\nend\n' > "$T/down.dm"
-	printf 'curve up\ndegree 1\ncp 0 0 0\ncp 1 1 0\nend\n' > "$T/up.dm"
-	# y = 1 - x crosses the top left and bottom right corners: top right
-	"$BIN/dmsvg" -s 400x400 "$T/down.dm" > "$T/d.svg"
-	grep -A1 'id="layer-legend"' "$T/d.svg" | grep -q '<rect x="2[0-9][0-9]\(\.[0-9]*\)\?" y="8"'
-	# y = x: the top left corner is free
-	"$BIN/dmsvg" -s 400x400 "$T/up.dm" > "$T/u.svg"
-	grep -A1 'id="layer-legend"' "$T/u.svg" | grep -q '<rect x="8" y="8"'
+	"$BIN/dmsvg" -s 400x300 "$T/down.dm" > "$T/d.svg"
+	$CHECK xml "$T/d.svg"
+	read -r ox oy <<-EOF
+	$(plot_at "$T/d.svg")
+	EOF
+	read -r pw ph <<-EOF
+	$(picture_size "$T/d.svg")
+	EOF
+	# the y labels to the left and the x labels below make room
+	[ "$ox" -gt 20 ] && [ "$oy" -gt 0 ]
+	# the plot is clipped to 400 x 300, the legend's box starts right of it
+	grep -q '<clipPath id="plot-clip"><rect x="0" y="0" width="400" height="300"/>' "$T/d.svg"
+	lx=$(grep -A1 'id="layer-legend"' "$T/d.svg" | sed -n 's/^<rect x="\([0-9.]*\)".*/\1/p')
+	awk -v lx="$lx" -v ox="$ox" 'BEGIN { exit !(lx >= ox + 400 + 10) }'
+	# and the picture holds the legend and the labels
+	[ "$pw" -gt $((ox + 400 + 40)) ] && [ "$ph" -gt $((oy + 300 + 10)) ]
+	# without the legend and the axes there is no margin at all
+	"$BIN/dmsvg" -s 400x300 -l curve,constraints "$T/down.dm" > "$T/n.svg"
+	[ "$(plot_at "$T/n.svg")" = "0 0" ]
+	[ "$(picture_size "$T/n.svg")" = "400 300" ]
 	# a curve before and after: "(before)" names the first
 	cat "$T/before.dm" "$T/after.dm" | "$BIN/dmsvg" > "$T/ba.svg"
 	$CHECK text "$T/ba.svg" layer-legend "arch (before)"
@@ -293,13 +319,18 @@ s.hausdorff(svg, ref, 0.3, "surface-1")
 	awk 'BEGIN { for (i = 0; i <= 20000; i++) printf "%.17g\n", 0.49 + i * 1e-6 }' > "$T/t"
 	"$BIN/dmeval" -f "$T/t" "$T/before.dm" > "$T/z.pts"
 	$CHECK path "$T/z.svg" 0,90,200,200,3.995,2.913,4.005,2.923,0 curve-1 "$T/z.pts" 0.3 clip
+	# the exact path's control points, in pixels, within [-2W, 3W] x [-2H, 3H]
 	run $PY -c '
 import sys
 sys.path.insert(0, sys.argv[1] + "/svg")
 import check as s
 doc = s.load(sys.argv[2])
-pts = [p for poly in s.parse_d(s.by_id(doc, "curve-1").getAttribute("d")) for p in poly]
-assert all(-200 <= x <= 400 and -200 <= y <= 400 for x, y in pts), pts
+el = s.by_id(doc, "curve-1")
+t = [x for x in el.getAttribute("d").split() if x not in "MLQC"]
+m = s.ctm(el)
+pts = [s.apply(m, (float(t[i]), float(t[i + 1]))) for i in range(0, len(t), 2)]
+assert len(pts) >= 4, pts
+assert all(-400 <= x <= 600 and -400 <= y <= 600 for x, y in pts), pts
 ' "$BATS_TEST_DIRNAME" "$T/z.svg"
 	echo "$output"
 	[ "$status" -eq 0 ]
@@ -328,6 +359,248 @@ assert all(-200 <= x <= 400 and -200 <= y <= 400 for x, y in pts), pts
 	run "$BIN/dmsvg" -h
 	[ "$status" -eq 0 ]
 	[[ "$output" == usage:* ]]
+}
+
+# ---- exact paths ----
+
+# The Bezier pieces of path ID in SVG, one a line: "CMD X0 Y0 X1 Y1 ..."
+# (the start point first), read with awk from the d attribute.
+pieces() {
+	awk -v id="$2" '
+	index($0, "id=\"" id "\"") { on = 1 }
+	on {
+		s = $0
+		if (sub(/.* d="/, "", s) == 0 && !started) next
+		started = 1
+		done = sub(/".*/, "", s)
+		n = split(s, t, " ")
+		for (i = 1; i <= n; i++) {
+			if (t[i] ~ /^[MLQC]$/) { cmd = t[i]; k = 0; continue }
+			a[++k] = t[i]
+			need = cmd == "C" ? 6 : cmd == "Q" ? 4 : 2
+			if (k < need) continue
+			if (cmd == "M") { x = a[1]; y = a[2] }
+			else {
+				line = cmd " " x " " y
+				for (j = 1; j <= need; j++) line = line " " a[j]
+				print line
+				x = a[need - 1]; y = a[need]
+			}
+			k = 0
+		}
+		if (done) exit
+	}' "$1"
+}
+
+# B(1/2) of each piece: "X Y"
+midpoints() {
+	awk '{ if ($1 == "C") { printf "%.17g %.17g\n", ($2 + 3 * $4 + 3 * $6 + $8) / 8, ($3 + 3 * $5 + 3 * $7 + $9) / 8 }
+	    else if ($1 == "Q") { printf "%.17g %.17g\n", ($2 + 2 * $4 + $6) / 4, ($3 + 2 * $5 + $7) / 4 }
+	    else printf "%.17g %.17g\n", ($2 + $4) / 2, ($3 + $5) / 2 }'
+}
+
+# dmeval's points at the given parameters, seen from AZ,EL: view "X Y"
+view_of() {
+	f=$1 az=$2 el=$3
+	shift 3
+	eval_at "$f" "$T/ev.pts" "$@"
+	awk -v az="$az" -v el="$el" 'BEGIN { d = atan2(0, -1) / 180; ca = cos(az * d); sa = sin(az * d)
+	    ce = cos(el * d); se = sin(el * d); if (el == 90) { ce = 0; se = 1 } if (az == 0) { ca = 1; sa = 0 } }
+	    { printf "%.17g %.17g\n", $1 * ca + $2 * sa, -$1 * sa * se + $2 * ca * se + $3 * ce }' "$T/ev.pts"
+}
+
+# the largest distance of two files of "X Y" lines, line by line
+farthest() {
+	paste -d' ' "$1" "$2" | awk '{ d = sqrt(($1 - $3) ^ 2 + ($2 - $4) ^ 2); if (d > m) m = d }
+	    END { if (NR == 0) m = 1e9; printf "%.3g\n", m }'
+}
+
+@test "dmsvg: a cubic is its Bezier pieces exactly: B(1/2) of each is dmeval's C at the span's middle" {
+	"$BIN/dmsvg" -l curve "$T/before.dm" > "$T/b.svg"
+	$CHECK xml "$T/b.svg"
+	pieces "$T/b.svg" curve-1 > "$T/p.txt"
+	# knots 0 0 0 0 .3 .7 1 1 1 1: three spans, three C pieces
+	[ "$(awk '$1 == "C"' "$T/p.txt" | wc -l)" -eq 3 ]
+	[ "$(wc -l < "$T/p.txt")" -eq 3 ]
+	# the first piece starts at the first control point, the last ends at the last
+	[ "$(head -n 1 "$T/p.txt" | cut -d' ' -f2,3)" = "0 0" ]
+	[ "$(tail -n 1 "$T/p.txt" | cut -d' ' -f8,9)" = "8 0" ]
+	midpoints < "$T/p.txt" > "$T/mid.txt"
+	view_of "$T/before.dm" 0 90 0.15 0.5 0.85 > "$T/ref.txt"
+	d=$(farthest "$T/mid.txt" "$T/ref.txt")
+	echo "farthest: $d"
+	awk -v d="$d" 'BEGIN { exit !(d < 1e-12) }'
+	# and the matrix maps them where the view transform puts the curve
+	"$BIN/dmeval" -n 2001 "$T/before.dm" > "$T/c.pts"
+	view=$($CHECK fit "$T/c.pts" 0 90 640 480)
+	$CHECK path "$T/b.svg" "$view" curve-1 "$T/c.pts" 0.01
+}
+
+@test "dmsvg: a 3D cubic seen at 30,40 is exact too: the pieces of the projected control points" {
+	"$BIN/dmsvg" -v 30,40 -s 500x400 -b -3,-2,3,4 -l curve "$T/helix.dm" > "$T/h.svg"
+	pieces "$T/h.svg" curve-1 > "$T/p.txt"
+	# knots 0 .2 .5 .6 1: four spans
+	[ "$(awk '$1 == "C"' "$T/p.txt" | wc -l)" -eq 4 ]
+	midpoints < "$T/p.txt" > "$T/mid.txt"
+	view_of "$T/helix.dm" 30 40 0.1 0.35 0.55 0.8 > "$T/ref.txt"
+	d=$(farthest "$T/mid.txt" "$T/ref.txt")
+	echo "farthest: $d"
+	awk -v d="$d" 'BEGIN { exit !(d < 1e-12) }'
+	# the check can fail: another parameter is far off
+	view_of "$T/helix.dm" 30 40 0.1 0.35 0.55 0.81 > "$T/ref.txt"
+	d=$(farthest "$T/mid.txt" "$T/ref.txt")
+	awk -v d="$d" 'BEGIN { exit !(d > 1e-3) }'
+}
+
+@test "dmsvg: degree 1 is lines through the control points, degree 2 quadratic pieces; rational and degree 4 are sampled" {
+	printf 'curve l\ndegree 1\ncp 0 0 0\ncp 1 2 0\ncp 3 2.5 0\nend\n' > "$T/l.dm"
+	"$BIN/dmsvg" -l curve "$T/l.dm" > "$T/l.svg"
+	[ "$(pieces "$T/l.svg" curve-1)" = "L 0 0 1 2
+L 1 2 3 2.5" ]
+	printf 'curve q\ndegree 2\nknots 0 0 0 0.5 1 1 1\ncp 0 0 0\ncp 1 2 0\ncp 3 2 0\ncp 4 0 0\nend\n' > "$T/q.dm"
+	"$BIN/dmsvg" -l curve "$T/q.dm" > "$T/q.svg"
+	pieces "$T/q.svg" curve-1 > "$T/p.txt"
+	[ "$(awk '$1 == "Q"' "$T/p.txt" | wc -l)" -eq 2 ]
+	[ "$(wc -l < "$T/p.txt")" -eq 2 ]
+	midpoints < "$T/p.txt" > "$T/mid.txt"
+	view_of "$T/q.dm" 0 90 0.25 0.75 > "$T/ref.txt"
+	d=$(farthest "$T/mid.txt" "$T/ref.txt")
+	awk -v d="$d" 'BEGIN { exit !(d < 1e-12) }'
+	# the circle is rational: a polyline in pixels, no matrix
+	"$BIN/dmsvg" -l curve "$T/circle.dm" > "$T/c.svg"
+	! grep -q 'matrix' "$T/c.svg"
+	grep -q '<path id="curve-1" stroke="#1f77b4" d="M ' "$T/c.svg"
+	printf 'curve d4\ndegree 4\ncp 0 0 0\ncp 1 1 0\ncp 2 0 0\ncp 3 1 0\ncp 4 0 0\nend\n' > "$T/d4.dm"
+	"$BIN/dmsvg" -l curve "$T/d4.dm" > "$T/d4.svg"
+	! grep -q 'matrix' "$T/d4.svg"
+	# the line's matrix, by hand: its box [0,3] x [0,2.5] with the margin 24
+	# of 640x480, s = min(592 / 3, 432 / 2.5) = 172.8, px = s X + 320 - 1.5 s,
+	# py = -s Y + 240 + 1.25 s; its stroke 1.5 px, 1.5 / s in its units
+	sed -n 's/^<g transform="matrix(\([^)]*\))">$/\1/p' "$T/l.svg" > "$T/m.txt"
+	sed -n 's/.*id="curve-1" .*stroke-width="\([^"]*\)".*/\1/p' "$T/l.svg" >> "$T/m.txt"
+	cat "$T/m.txt"
+	tr '\n' ' ' < "$T/m.txt" | awk '{ s = 172.8; e = 1e-9
+	    exit !(NF == 7 && ($1 - s) ^ 2 < e && $2 == 0 && $3 == 0 && ($4 + s) ^ 2 < e &&
+	    ($5 - 320 + 1.5 * s) ^ 2 < e && ($6 - 240 - 1.25 * s) ^ 2 < e && ($7 * $1 - 1.5) ^ 2 < e) }'
+}
+
+# ---- the frame ----
+
+@test "dmsvg: ticks every 1, 2 or 5 times a power of ten, at the view transform's pixels, labelled" {
+	# -b 0,0,8,4 into 400x200: s = 50; 48 px apart at least: step 1
+	"$BIN/dmsvg" -s 400x200 -b 0,0,8,4 -l curve,axes "$T/before.dm" > "$T/a.svg"
+	$CHECK xml "$T/a.svg"
+	# x = 3 at 200 + 50 (3 - 4) = 150, y = 1 at 100 - 50 (1 - 2) = 150
+	grep -q '<line class="tick-x" x1="150" y1="200" x2="150" y2="205"/>' "$T/a.svg"
+	grep -q '<text class="label-x" x="150" y="[0-9.]*" text-anchor="middle">3</text>' "$T/a.svg"
+	grep -q '<line class="tick-y" x1="0" y1="150" x2="-5" y2="150"/>' "$T/a.svg"
+	[ "$(grep -c 'class="tick-x"' "$T/a.svg")" -eq 9 ]
+	[ "$(grep -c 'class="tick-y"' "$T/a.svg")" -eq 5 ]
+	$CHECK text "$T/a.svg" layer-axes x
+	$CHECK text "$T/a.svg" layer-axes y
+	# ten times smaller: step 0.1, labels in the shortest decimals
+	"$BIN/dmsvg" -s 400x200 -b 0,0,0.8,0.4 -l curve,axes "$T/before.dm" > "$T/b.svg"
+	$CHECK text "$T/b.svg" layer-axes 0.3
+	$CHECK text "$T/b.svg" layer-axes 0.7
+	! grep 'class="label-' "$T/b.svg" | grep -q '0000'
+	# s = 20: 1 and 2 are 20 and 40 px apart, too close; 5 is the step
+	"$BIN/dmsvg" -s 400x200 -b 0,0,20,10 -l curve,axes "$T/before.dm" > "$T/c.svg"
+	[ "$(grep 'class="label-x"' "$T/c.svg" | sed 's/.*>\(.*\)<.*/\1/' | tr '\n' ' ')" = "0 5 10 15 20 " ]
+	# the grid: a line across the plot at every tick
+	"$BIN/dmsvg" -s 400x200 -b 0,0,8,4 -l curve,grid "$T/before.dm" > "$T/g.svg"
+	[ "$(grep -c 'class="grid-x"' "$T/g.svg")" -eq 9 ]
+	grep -q '<line class="grid-y" x1="0" y1="150" x2="400" y2="150"/>' "$T/g.svg"
+	# the scale bar: one step, 50 px, labelled 1
+	"$BIN/dmsvg" -s 400x200 -b 0,0,8,4 -l curve,scale "$T/before.dm" > "$T/s.svg"
+	grep -q '<line class="bar" x1="0" y1="[0-9.]*" x2="50" y2="[0-9.]*"/>' "$T/s.svg"
+	$CHECK text "$T/s.svg" layer-scale 1
+	# an oblique view's axes are no model axes: no names
+	"$BIN/dmsvg" -v 30,40 -l curve,axes "$T/helix.dm" > "$T/h.svg"
+	! grep -q 'class="name-' "$T/h.svg"
+}
+
+@test "dmsvg: twenty colours, then the same colours dashed" {
+	awk 'BEGIN { for (i = 1; i <= 21; i++) printf "curve c%d\ndegree 1\ncp 0 %d 0\ncp 1 %d 0\nend\n", i, i, i }' > "$T/many.dm"
+	"$BIN/dmsvg" "$T/many.dm" > "$T/m.svg"
+	$CHECK xml "$T/m.svg"
+	for i in $(seq 1 21); do
+		grep -o "<path id=\"curve-$i\" [^>]*" "$T/m.svg" | sed 's/ d=".*//' 
+	done > "$T/strokes.txt"
+	[ "$(wc -l < "$T/strokes.txt")" -eq 21 ]
+	[ "$(head -n 20 "$T/strokes.txt" | sed 's/.*stroke="\(#[0-9a-f]*\)".*/\1/' | sort -u | wc -l)" -eq 20 ]
+	! head -n 20 "$T/strokes.txt" | grep -q dasharray
+	# the 21st has the first's colour and a dash pattern, and so has its legend line
+	c1=$(sed -n 1p "$T/strokes.txt" | sed 's/.*stroke="\(#[0-9a-f]*\)".*/\1/')
+	sed -n 21p "$T/strokes.txt" | grep -q "stroke=\"$c1\".*stroke-dasharray"
+	grep -A100 'id="layer-legend"' "$T/m.svg" | grep -q "<line .*stroke=\"$c1\" stroke-dasharray="
+}
+
+@test "dmsvg: the legend says which constraint weights were raised, and when they are the defaults" {
+	[ -x "$BIN/dmsolve" ] || skip "no dmsolve"
+	D=$BATS_TEST_DIRNAME/../data
+	awk '{ print } $1 == "end" { exit }' "$D/ex2" > "$T/ex2-start.dm"
+	"$BIN/dmsolve" "$D/ex2" > "$T/d.dm"
+	"$BIN/dmsolve" -W 3=3.900495 "$D/ex2" > "$T/w.dm"
+	cat "$T/ex2-start.dm" "$T/d.dm" | "$BIN/dmsvg" > "$T/d.svg"
+	cat "$T/ex2-start.dm" "$T/w.dm" | "$BIN/dmsvg" > "$T/w.svg"
+	$CHECK text "$T/d.svg" layer-legend "ex2 (before)"
+	$CHECK text "$T/d.svg" layer-legend "ex2 (default weights)"
+	$CHECK text "$T/w.svg" layer-legend "ex2 (w3 = 3.900495)"
+	# two raised, from the records
+	sed 's/^point 0.1 1 1.5 0$/point 0.1 1 1.5 0 2.5/; s/^point 0.5 4 2.5 0$/point 0.5 4 2.5 0 3/' "$D/ex2" |
+	    "$BIN/dmsvg" > "$T/r.svg"
+	$CHECK text "$T/r.svg" layer-legend "ex2 (w2 = 2.5, w3 = 3)"
+	# a B-spline's constraints have none: the name alone
+	"$BIN/dmsvg" "$T/after.dm" > "$T/a.svg"
+	$CHECK text "$T/a.svg" layer-legend "arch"
+}
+
+@test "dmsvg: -w prints the window shown; two pictures drawn with one -b share the transform" {
+	box=$("$BIN/dmsvg" -w -s 600x400 "$T/before.dm")
+	echo "box: $box"
+	# the fitted window [0,8] x [0,2.918..] with the margin 20: s = 560 / 8 = 70,
+	# the plot shows 600 / 70 across about x = 4, 400 / 70 up
+	echo "$box" | awk -F, '{ s = 70; exit !(($3 - $1) * s > 599.999999 && ($3 - $1) * s < 600.000001 &&
+	    ($4 - $2) * s > 399.999999 && ($4 - $2) * s < 400.000001 &&
+	    ($1 + $3) / 2 > 3.9999999 && ($1 + $3) / 2 < 4.0000001) }'
+	# drawn in that window the picture is the fitted one
+	"$BIN/dmsvg" -s 600x400 "$T/before.dm" > "$T/f.svg"
+	"$BIN/dmsvg" -s 600x400 -b "$box" "$T/before.dm" > "$T/b.svg"
+	diff <(grep -v matrix "$T/f.svg") <(grep -v matrix "$T/b.svg")
+	# before and after apart, in the union of their windows: the same matrix
+	b1=$("$BIN/dmsvg" -w -s 600x400 "$T/before.dm")
+	b2=$("$BIN/dmsvg" -w -s 600x400 "$T/after.dm")
+	[ "$b1" != "$b2" ]
+	u=$(echo "$b1,$b2" | awk -F, 'function lo(a, b) { return a < b ? a : b }
+	    function hi(a, b) { return a > b ? a : b }
+	    { printf "%.17g,%.17g,%.17g,%.17g\n", lo($1, $5), lo($2, $6), hi($3, $7), hi($4, $8) }')
+	"$BIN/dmsvg" -s 600x400 -b "$u" "$T/before.dm" > "$T/1.svg"
+	"$BIN/dmsvg" -s 600x400 -b "$u" "$T/after.dm" > "$T/2.svg"
+	m1=$(grep matrix "$T/1.svg")
+	[ -n "$m1" ]
+	[ "$m1" = "$(grep matrix "$T/2.svg")" ]
+	diff <(sed -n '/layer-axes/,/^<\/g>$/p' "$T/1.svg") <(sed -n '/layer-axes/,/^<\/g>$/p' "$T/2.svg")
+	# -w of a mesh too
+	printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > "$T/t.obj"
+	[ "$("$BIN/dmsvg" -w -s 100x100 -b 0,0,1,1 "$T/t.obj")" = "0,0,1,1" ]
+}
+
+@test "dmsvg: a drag's move goes from the point picked to the target; a point's from its square" {
+	cat > "$T/line.dm" <<-'EOF'
+	curve line
+	degree 1
+	cp 0 0 0
+	cp 10 0 0
+	end
+	drag 3 2 0 3 4 0
+	point 0.8 8 -3 0
+	EOF
+	"$BIN/dmsvg" -b -1,-5,11,5 -s 600x500 -l curve,constraints "$T/line.dm" > "$T/l.svg"
+	# s = 50: (3,2) at (200,150), (3,4) at (200,50); (8,0) at (450,250), (8,-3) at (450,400)
+	grep -q '<line class="move" x1="200" y1="150" x2="200" y2="50" stroke="#808080"/>' "$T/l.svg"
+	grep -q '<line class="move" x1="450" y1="250" x2="450" y2="400" stroke="#808080"/>' "$T/l.svg"
+	# the drag's square is still the curve point nearest the one picked
+	$CHECK mark "$T/l.svg" 0,90,600,500,-1,-5,11,5,0 constraints-1 rect.before 3,0,0 0.01
 }
 
 # ---- OBJ meshes ----

@@ -14,13 +14,23 @@ that dmeval computes, and compared with what the SVG holds.
     check.py text SVG GROUP STRING
 
 VIEW is "AZ,EL,W,H,X0,Y0,X1,Y1,M".  PTS is a file of "x y z" lines (dmeval's
-output; blank lines separate polylines).  With "clip", the reference
-points outside [-W, 2W] x [-H, 2H], where dmsvg(1) clips, are left out.
-Each command exits 1 with a message when the check fails.
+output; blank lines separate polylines).  With "clip", the points outside
+[-W, 2W] x [-H, 2H], where dmsvg(1) clips, are left out, of the reference
+and of the picture.  Each command exits 1 with a message when the check
+fails.
+
+The view transform gives pixels of the plot, the picture's g#plot: an
+element's coordinates are mapped to the plot by the transform attributes
+(matrix, translate) of the element and of its ancestors inside g#plot, as
+SVG says a renderer does.  A path's quadratic and cubic Bezier pieces are
+evaluated (de Casteljau's formula) at 64 points each.
 """
 import math
+import re
 import sys
 import xml.dom.minidom
+
+BEZIER_SAMPLES = 64
 
 
 def fail(msg):
@@ -89,30 +99,88 @@ def load(path):
 
 
 def by_id(doc, ident):
-    for tag in ("g", "path", "rect", "circle", "line"):
+    for tag in ("g", "path", "rect", "circle", "line", "text"):
         for el in doc.getElementsByTagName(tag):
             if el.getAttribute("id") == ident:
                 return el
     fail("no element with id " + ident)
 
 
-def parse_d(d):
-    """Polylines of a path's d attribute (M and L commands only)."""
+def parse_transform(t):
+    """The affine map (a, b, c, d, e, f) of a transform attribute."""
+    m = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
+    for name, args in re.findall(r"(\w+)\s*\(([^)]*)\)", t):
+        v = [float(x) for x in re.split(r"[\s,]+", args.strip())]
+        if name == "matrix" and len(v) == 6:
+            n = tuple(v)
+        elif name == "translate":
+            n = (1.0, 0.0, 0.0, 1.0, v[0], v[1] if len(v) > 1 else 0.0)
+        else:
+            fail("unexpected transform " + name)
+        m = compose(m, n)
+    return m
+
+
+def compose(m, n):
+    """m after n: the map x -> m(n(x))."""
+    a, b, c, d, e, f = m
+    A, B, C, D, E, F = n
+    return (a * A + c * B, b * A + d * B, a * C + c * D, b * C + d * D,
+            a * E + c * F + e, b * E + d * F + f)
+
+
+def ctm(el):
+    """The map from el's coordinates to the plot's (g#plot's) pixels."""
+    m = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
+    while el is not None and el.nodeType == el.ELEMENT_NODE:
+        if el.getAttribute("id") == "plot":
+            break
+        if el.getAttribute("transform"):
+            m = compose(parse_transform(el.getAttribute("transform")), m)
+        el = el.parentNode
+    return m
+
+
+def apply(m, p):
+    return (m[0] * p[0] + m[2] * p[1] + m[4], m[1] * p[0] + m[3] * p[1] + m[5])
+
+
+def bezier(q, t):
+    """The Bezier curve of control points q at t, by de Casteljau."""
+    q = list(q)
+    while len(q) > 1:
+        q = [((1 - t) * a[0] + t * b[0], (1 - t) * a[1] + t * b[1]) for a, b in zip(q, q[1:])]
+    return q[0]
+
+
+def parse_d(d, m=(1.0, 0.0, 0.0, 1.0, 0.0, 0.0)):
+    """Polylines of a path's d attribute (M, L, Q, C), mapped by m."""
     tok = d.split()
     out, i = [], 0
+    args = {"M": 1, "L": 1, "Q": 2, "C": 3}
     while i < len(tok):
         c = tok[i]
-        if c not in ("M", "L"):
+        if c not in args:
             fail("unexpected path command " + c)
-        p = (float(tok[i + 1]), float(tok[i + 2]))
+        q = [(float(tok[i + 1 + 2 * k]), float(tok[i + 2 + 2 * k])) for k in range(args[c])]
         if c == "M":
-            out.append([p])
+            out.append([q[0]])
+            cur = q[0]
         else:
             if not out:
-                fail("path starts with L")
-            out[-1].append(p)
-        i += 3
-    return out
+                fail("path starts with " + c)
+            if c == "L":
+                out[-1].append(q[0])
+            else:
+                ctl = [cur] + q
+                out[-1] += [bezier(ctl, k / BEZIER_SAMPLES) for k in range(1, BEZIER_SAMPLES + 1)]
+            cur = q[-1]
+        i += 1 + 2 * args[c]
+    return [[apply(m, p) for p in poly] for poly in out]
+
+
+def path_polys(el):
+    return parse_d(el.getAttribute("d"), ctm(el))
 
 
 def seg_dist(p, a, b):
@@ -164,6 +232,44 @@ def clipped(polys, v):
     return out
 
 
+def clip_segment(a, b, lo, hi):
+    """Liang-Barsky: the part of a-b inside the box [lo, hi], or None."""
+    s0, s1 = 0.0, 1.0
+    d = (b[0] - a[0], b[1] - a[1])
+    for k in range(2):
+        for p, q in ((-d[k], a[k] - lo[k]), (d[k], hi[k] - a[k])):
+            if p == 0:
+                if q < 0:
+                    return None
+                continue
+            r = q / p
+            if p < 0:
+                s0 = max(s0, r)
+            else:
+                s1 = min(s1, r)
+            if s0 > s1:
+                return None
+    return ((a[0] + s0 * d[0], a[1] + s0 * d[1]), (a[0] + s1 * d[0], a[1] + s1 * d[1]))
+
+
+def clipped_lines(polys, v):
+    """The parts of the polylines polys inside [-W, 2W] x [-H, 2H], cut at its edges."""
+    lo, hi = (-v.w, -v.h), (2 * v.w, 2 * v.h)
+    out = []
+    for poly in polys:
+        cur = None
+        for a, b in zip(poly, poly[1:]):
+            c = clip_segment(a, b, lo, hi)
+            if c is None:
+                cur = None
+                continue
+            if cur is None or cur[-1] != c[0]:
+                cur = [c[0]]
+                out.append(cur)
+            cur.append(c[1])
+    return out
+
+
 def main(argv):
     if len(argv) < 2:
         fail("usage")
@@ -189,10 +295,11 @@ def main(argv):
         paths = [el] if cmd == "path" else el.getElementsByTagName("path")
         svg_polys = []
         for pe in paths:
-            svg_polys += parse_d(pe.getAttribute("d"))
+            svg_polys += path_polys(pe)
         ref = [[v.pixel(p) for p in poly] for poly in read_pts(a[3])]
         if len(a) > 5 and a[5] == "clip":
             ref = clipped(ref, v)
+            svg_polys = clipped_lines(svg_polys, v)
         hausdorff(svg_polys, ref, float(a[4]), a[2])
         return
     if cmd == "mark":
@@ -215,8 +322,12 @@ def main(argv):
             elif tag == "line":
                 c = ((float(el.getAttribute("x1")) + float(el.getAttribute("x2"))) / 2,
                      (float(el.getAttribute("y1")) + float(el.getAttribute("y2"))) / 2)
+            elif tag == "text":  # its anchor
+                c = (float(el.getAttribute("x")), float(el.getAttribute("y")))
             else:  # path: its first point (an arrow's base)
-                c = parse_d(el.getAttribute("d"))[0][0]
+                c = path_polys(el)[0][0]
+            if tag != "path":
+                c = apply(ctm(el), c)
             best = min(best, math.hypot(c[0] - want[0], c[1] - want[1]))
         print("%s %s at (%.3f, %.3f): nearest %.4f px" % (a[2], kind, want[0], want[1], best))
         if best > tol:
@@ -233,7 +344,7 @@ def main(argv):
         doc = load(a[0])
         g = by_id(doc, a[1])
         texts = ["".join(c.data for c in t.childNodes if c.nodeType == c.TEXT_NODE)
-                 for t in g.getElementsByTagName("text")]
+                 for t in ([g] if g.tagName == "text" else g.getElementsByTagName("text"))]
         if a[2] not in texts:
             fail("%r not among the texts %r" % (a[2], texts))
         return
