@@ -4,8 +4,9 @@
 # data/figures/*.svg (kept in the repository, shown by the README).  Each
 # picture of an example overlays the curve before the manipulation and
 # after it, with the constraints: squares at the curve points before,
-# circles at the targets (dmsvg(1)).  An example whose data is not there
-# is skipped, and said so.
+# circles at the targets (dmsvg(1)), on axes in the model's units, the
+# legend beside the plot.  An example whose data is not there is skipped,
+# and said so.
 set -eu
 cd "$(dirname "$0")/.." || exit 1
 BIN=${BIN:-$(pwd)/bin}
@@ -39,44 +40,83 @@ solve() {
 	"$BIN/dmsolve" "$@" "$f" > "$o" || { echo "figures: dmsolve $* $f failed" >&2; exit 1; }
 }
 
-# figure NAME FILE SOLVED [DMSVG OPTIONS]: the example's curve before and
-# after the manipulation, with the constraints.
-figure() {
-	name=$1 f=$2 solved=$3
-	shift 3
-	{ original "$f"; cat "$solved"; } > "$tmp/$name.dm"
-	"$BIN/dmsvg" "$@" -o "$out/$name.svg" "$tmp/$name.dm"
+# stream NAME FILE SOLVED: the example's curve before and after the
+# manipulation, with the constraints, into $tmp/NAME.dm.
+stream() {
+	{ original "$2"; cat "$3"; } > "$tmp/$1.dm"
+}
+
+# draw NAME [DMSVG OPTIONS]: the picture of $tmp/NAME.dm
+draw() {
+	name=$1
+	shift
+	"$BIN/dmsvg" "$@" -o "$out/$name.svg" "$tmp/$name.dm" ||
+	    { echo "figures: dmsvg $* failed" >&2; exit 1; }
 	echo "figures: $out/$name.svg"
+}
+
+# figure NAME FILE SOLVED [DMSVG OPTIONS]: stream and draw.
+figure() {
+	name=$1
+	stream "$1" "$2" "$3"
+	shift 3
+	draw "$name" "$@"
 	made=$((made + 1))
+}
+
+# union NAME... [DMSVG OPTIONS]: the window that shows every one of the
+# pictures of $tmp/NAME.dm drawn with the options (dmsvg -w), so that
+# drawn in it (-b) they share one scale and can be compared side by side.
+union() {
+	names=
+	while [ $# -gt 0 ] && [ "${1#-}" = "$1" ]; do
+		names="$names $1"
+		shift
+	done
+	for n in $names; do
+		"$BIN/dmsvg" -w "$@" "$tmp/$n.dm" || exit 1
+	done | awk -F, 'NR == 1 || $1 < a { a = $1 } NR == 1 || $2 < b { b = $2 }
+	    NR == 1 || $3 > c { c = $3 } NR == 1 || $4 > d { d = $4 }
+	    END { printf "%.17g,%.17g,%.17g,%.17g\n", a, b, c, d }'
 }
 
 # Example 1: a cubic B-spline, five point constraints.
 if have data/ex1; then
 	solve data/ex1 "$tmp/ex1"
-	figure ex1 data/ex1 "$tmp/ex1" -s 640x400 -l curve,polygon,constraints,legend
+	figure ex1 data/ex1 "$tmp/ex1" -s 640x400 -l curve,polygon,constraints,legend,axes \
+	    -T "Example 1: a cubic B-spline, five point constraints"
 fi
 
 # Example 2: a cubic NURBS, the same constraints with the default weights
 # (the paper's Fig. 12b) and with the third one's raised from 1.492517 to
-# 3.900495 (Fig. 12c).
+# 3.900495 (Fig. 12c); both in the window that holds the two, so that
+# they compare side by side at one scale.
 if have data/ex2; then
 	solve data/ex2 "$tmp/ex2"
-	figure ex2-default data/ex2 "$tmp/ex2" -s 640x400 -l curve,polygon,constraints,legend
 	solve data/ex2 "$tmp/ex2w" -W 3=3.900495
-	figure ex2-weight data/ex2 "$tmp/ex2w" -s 640x400 -l curve,polygon,constraints,legend
+	stream ex2-default data/ex2 "$tmp/ex2"
+	stream ex2-weight data/ex2 "$tmp/ex2w"
+	set -- -s 640x400 -l curve,polygon,constraints,legend,axes
+	box=$(union ex2-default ex2-weight "$@")
+	draw ex2-default "$@" -b "$box" -T "Example 2: default weights (Fig. 12b)"
+	draw ex2-weight "$@" -b "$box" -T "Example 2: the third weight raised (Fig. 12c)"
+	made=$((made + 1))
 fi
 
 # Example 3: a straight line of 18 control points dragged, one drag at a
 # time, into a face silhouette (data/ex3.sh, the drags in data/ex3-drags).
-# The start and the end with every constraint (the drags become point
-# constraints at the parameters the drags picked, so the squares are the
-# start's points at those parameters); then the start and every second
+# The start and the end with the pins and the drags: each drag's square
+# at the start's point nearest the point it picked, its grey line from
+# that point to its target (dmsolve writes the drags out as point
+# constraints, which have lost the points picked, so the end's records
+# are replaced by the drags themselves); then the start and every second
 # step, curves only.
-if have data/ex3 && have data/ex3.sh; then
+if have data/ex3 && have data/ex3.sh && have data/ex3-drags; then
 	BIN=$BIN sh data/ex3.sh "$tmp/ex3" > /dev/null ||
 	    { echo "figures: data/ex3.sh failed" >&2; exit 1; }
 	last=$(ls "$tmp"/ex3/step-*.dm | tail -n 1)
-	figure ex3 data/ex3 "$last" -s 360x640
+	{ original "$last"; grep '^pin' data/ex3; grep '^drag' data/ex3-drags; } > "$tmp/ex3-end.dm"
+	figure ex3 data/ex3 "$tmp/ex3-end.dm" -s 360x640 -T "Example 3: eight drags"
 	for f in "$tmp"/ex3/step-*.dm; do
 		n=$(basename "$f" .dm)
 		n=${n#step-}
@@ -85,7 +125,8 @@ if have data/ex3 && have data/ex3.sh; then
 		[ "$n" -eq 0 ] && name=start || name=drags-$n
 		original "$f" | awk -v name="$name" '$1 == "curve" { $0 = "curve " name } { print }'
 	done > "$tmp/ex3-steps.dm"
-	"$BIN/dmsvg" -s 360x640 -l curve,legend -o "$out/ex3-steps.svg" "$tmp/ex3-steps.dm"
+	"$BIN/dmsvg" -s 360x640 -l curve,legend,axes -T "Example 3: every second drag" \
+	    -o "$out/ex3-steps.svg" "$tmp/ex3-steps.dm"
 	echo "figures: $out/ex3-steps.svg"
 	made=$((made + 1))
 fi
@@ -97,12 +138,13 @@ fi
 # (elevation 90 + 25 puts the y axis up: dmsvg(1)).
 if have data/ex4; then
 	solve data/ex4 "$tmp/ex4"
-	figure ex4-section data/ex4 "$tmp/ex4" -s 400x640
+	figure ex4-section data/ex4 "$tmp/ex4" -s 400x640 -T "Example 4: the pot's section"
 	"$BIN/dmrevolve" -a y -o "$tmp/pot.dm" "$tmp/ex4"
 	# the section drawn over the surface it makes
 	original "$tmp/ex4" | awk '$1 == "curve" { $0 = "curve section" } { print }' |
 	    cat - "$tmp/pot.dm" > "$tmp/pot-section.dm"
-	"$BIN/dmsvg" -v 0,115 -s 640x640 -l surface,curve,legend -o "$out/ex4-pot.svg" \
+	"$BIN/dmsvg" -v 0,115 -s 640x640 -l surface,curve,legend,scale -T "Example 4: the pot" \
+	    -o "$out/ex4-pot.svg" \
 	    "$tmp/pot-section.dm"
 	echo "figures: $out/ex4-pot.svg"
 	made=$((made + 1))
@@ -114,7 +156,8 @@ fi
 if have data/scan.xyz; then
 	"$BIN/dmfit" -e 0.05 -o "$tmp/scan.dm" data/scan.xyz
 	awk '$1 == "curve" { $0 = "curve y=" (++n + 6) } { print }' "$tmp/scan.dm" |
-	    "$BIN/dmsvg" -v 15,25 -s 640x400 -l curve,polygon,points,legend -o "$out/scan.svg"
+	    "$BIN/dmsvg" -v 15,25 -s 640x400 -l curve,polygon,points,legend,scale \
+	    -T "The scan's sections fitted within 0.05 cm" -o "$out/scan.svg"
 	echo "figures: $out/scan.svg"
 	made=$((made + 1))
 fi

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """pngcheck.py - is a PNG drawn where a curve is?  For tests/interop/svg.bats.
 
-    pngcheck.py on PNG VIEW PTS      every curve point's pixel is ink
+    pngcheck.py on PNG VIEW PTS [OX,OY]
+                                     every curve point's pixel is ink, the
+                                     plot's corner at (OX, OY) (default 0,0)
     pngcheck.py off PNG X,Y ...      these pixels are paper (white)
     pngcheck.py ink PNG MAXFRAC      at most MAXFRAC of the pixels are ink
 
@@ -104,7 +106,9 @@ def main(argv):
     w, h = img[0], img[1]
     if cmd == "on":
         view = svgcheck.View(argv[3])
-        pts = [view.pixel(p) for poly in svgcheck.read_pts(argv[4]) for p in poly]
+        ox, oy = (float(v) for v in (argv[5] if len(argv) > 5 else "0,0").split(","))
+        pts = [(x + ox, y + oy) for x, y in
+               (view.pixel(p) for poly in svgcheck.read_pts(argv[4]) for p in poly)]
         misses = [(x, y) for x, y in pts if darkest(img, int(x), int(y)) >= INK]
         print("on: %d of %d curve points on blank pixels" % (len(misses), len(pts)))
         if misses:

@@ -37,8 +37,30 @@ setup() {
 	[ "$status" -eq 0 ]
 	[ -z "$stderr" ]
 	"$BIN/dmeval" -n 2000 "$T/helix.dm" > "$T/h.pts"
-	$PNG on "$T/h.png" 30,40,500,400,-3,-2,3,4,0 "$T/h.pts"
+	# the plot's corner in the picture, past the axes' labels
+	at=$(sed -n 's/^<g id="plot" transform="translate(\([0-9]*\) \([0-9]*\))">$/\1,\2/p' "$T/h.svg")
+	[ "$at" != "0,0" ]
+	$PNG on "$T/h.png" 30,40,500,400,-3,-2,3,4,0 "$T/h.pts" "$at"
 	$PNG ink "$T/h.png" 0.2
+}
+
+@test "svg interop: an exact cubic path renders on the curve, its stroke 1.5 px under the matrix" {
+	"$BIN/dmsvg" -l curve -s 400x400 "$BATS_TEST_DIRNAME/../svg/arch-before.dm" > "$T/a.svg"
+	grep -q 'matrix' "$T/a.svg"
+	run --separate-stderr rsvg-convert -f png -o "$T/a.png" "$T/a.svg"
+	[ "$status" -eq 0 ]
+	[ -z "$stderr" ]
+	"$BIN/dmeval" -n 2000 "$BATS_TEST_DIRNAME/../svg/arch-before.dm" > "$T/a.pts"
+	# the box [0,8] x [0,2.918..], margin 20: s = 45, about (4, 1.459..)
+	view=$($PY -c 'import sys; sys.path.insert(0, sys.argv[1]); import check as c
+pts = [p for poly in c.read_pts(sys.argv[2]) for p in poly]
+print("0,90,400,400,0,%r,8,%r,20" % (min(p[1] for p in pts), max(p[1] for p in pts)))' \
+	    "$BATS_TEST_DIRNAME/../svg" "$T/a.pts")
+	$PNG on "$T/a.png" "$view" "$T/a.pts"
+	# a stroke of 1.5 px along some 400 px of curve: about 1% of the picture,
+	# where a stroke scaled by the matrix's 45 would cover half of it
+	$PNG ink "$T/a.png" 0.02
+	$PNG off "$T/a.png" 200,300 200,100 20,20
 }
 
 @test "svg interop: a surface wireframe renders" {

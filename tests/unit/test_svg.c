@@ -33,8 +33,10 @@ test_layers(void)
 	ok(svg_layers("knots,points", &m) == 0 && m == (SVG_KNOTS | SVG_POINTS),
 	    "layers: knots,points");
 	ok(svg_layers("all", &m) == 0 && m == SVG_ALL_LAYERS, "layers: all");
-	ok(svg_layers("surface,polygon,curve,knots,points,constraints,legend,faces,edges",
-	    &m) == 0 && m == SVG_ALL_LAYERS, "layers: every name is all");
+	ok(svg_layers("surface,polygon,curve,knots,points,constraints,legend,faces,edges,"
+	    "axes,grid,scale", &m) == 0 && m == SVG_ALL_LAYERS, "layers: every name is all");
+	ok(svg_layers("axes,grid,scale", &m) == 0 && m == (SVG_AXES | SVG_GRID | SVG_SCALE),
+	    "layers: axes,grid,scale");
 	ok(svg_layers("", &m) < 0, "layers: empty list refused");
 	ok(svg_layers("curve,", &m) < 0, "layers: trailing comma refused");
 	ok(svg_layers("curves", &m) < 0, "layers: a longer word refused");
@@ -118,8 +120,7 @@ picture(const struct dm_doc *doc, struct svg_view *v, int layers)
 		return NULL;
 	close(fd);
 	if (out_open(&o, path, &e) == 0) {
-		svg_write(&o, doc, v, layers);
-		if (out_close(&o, 1, &e) == 0)
+		if (svg_write(&o, doc, v, layers, NULL, &e) == 0 && out_close(&o, 1, &e) == 0)
 			buf = slurp(path, &n);
 	}
 	remove(path);
@@ -144,8 +145,10 @@ test_fit_and_write(void)
 	/* s = min(592 / 4, 432 / 2) = 148: (0,0) -> (24, 388), (4,2) -> (616, 92) */
 	ok(v.scale == 148, "fit: scale 148");
 	s = picture(&doc, &v, SVG_CURVE);
-	ok(s && strstr(s, "<path id=\"curve-1\" stroke=\"#1f77b4\" d=\"M 24 388 L 616 92\"/>"),
-	    "write: the line's path is M 24 388 L 616 92");
+	/* px = 148 X + 24, py = -148 Y + 388; the stroke 1.5 / 148 */
+	ok(s && strstr(s, "<g transform=\"matrix(148 0 0 -148 24 388)\">\n<path id=\"curve-1\" "
+	    "stroke=\"#1f77b4\" stroke-width=\"0.010135135135135136\" d=\"M 0 0 L 4 2\"/>"),
+	    "write: the line's path is M 0 0 L 4 2 under its matrix");
 	ok(s && strncmp(s, "<?xml version=\"1.0\"", 19) == 0 &&
 	    strstr(s, "width=\"640\" height=\"480\" viewBox=\"0 0 640 480\"") &&
 	    strcmp(s + strlen(s) - 7, "</svg>\n") == 0, "write: the svg element and its end");

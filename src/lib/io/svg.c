@@ -1624,8 +1624,10 @@ frame_layout(struct frame *f, const struct dm_doc *doc, const struct svg_view *v
 		right = 4 * LABEL_CHAR;
 	}
 	f->below = below;
-	if ((layers & SVG_SCALE) && f->step > 0)
+	if ((layers & SVG_SCALE) && f->step > 0) {
 		below += SCALE_ROW;
+		left = fmax(left, FRAME_PAD);
+	}
 	if (below > 0)
 		below += FRAME_PAD / 2;
 	if (title != NULL)
@@ -1887,21 +1889,30 @@ svg_write(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v,
     int layers, const char *title, struct dm_err *e)
 {
 	struct frame f;
+	int clip;
 
 	frame_layout(&f, doc, v, layers, title);
 	begin_svg(o, f.width, f.height);
-	/* the drawing is clipped to the plot, the frame around it is not */
-	out_str(o, "<defs><clipPath id=\"plot-clip\"><rect x=\"0\" y=\"0\"");
-	put_attr(o, "width", v->width);
-	put_attr(o, "height", v->height);
-	out_str(o, "/></clipPath></defs>\n<g id=\"plot\" transform=\"translate(");
+	/*
+	 * The drawing is clipped to the plot, the frame around it is not; a
+	 * picture that is the plot alone has the viewport for that.
+	 */
+	clip = f.width != v->width || f.height != v->height;
+	if (clip) {
+		out_str(o, "<defs><clipPath id=\"plot-clip\"><rect x=\"0\" y=\"0\"");
+		put_attr(o, "width", v->width);
+		put_attr(o, "height", v->height);
+		out_str(o, "/></clipPath></defs>\n");
+	}
+	out_str(o, "<g id=\"plot\" transform=\"translate(");
 	out_long(o, (long)f.ox);
 	out_char(o, ' ');
 	out_long(o, (long)f.oy);
 	out_str(o, ")\">\n");
 	if ((layers & SVG_GRID) && f.step > 0)
 		draw_grid(o, &f, v);
-	out_str(o, "<g clip-path=\"url(#plot-clip)\">\n");
+	if (clip)
+		out_str(o, "<g clip-path=\"url(#plot-clip)\">\n");
 	if (layers & SVG_SURFACE)
 		draw_surfaces(o, doc, v);
 	if (layers & SVG_POLYGON)
@@ -1914,7 +1925,8 @@ svg_write(struct dm_out *o, const struct dm_doc *doc, const struct svg_view *v,
 		draw_points(o, doc, v);
 	if (layers & SVG_CONSTRAINTS)
 		draw_constraints(o, doc, v);
-	out_str(o, "</g>\n");
+	if (clip)
+		out_str(o, "</g>\n");
 	if (layers & SVG_AXES)
 		draw_axes(o, &f, v);
 	if ((layers & SVG_SCALE) && f.step > 0)
