@@ -14,8 +14,8 @@
 #include "svg.h"
 
 static const char usage[] =
-    "dmsvg [-w] [-v AZ,EL] [-s WIDTHxHEIGHT] [-b XMIN,YMIN,XMAX,YMAX] [-l LAYERS]\n"
-    "             [-T TITLE] [-o OUT] [FILE]";
+    "dmsvg [-w] [-v AZ,EL] [-s WIDTHxHEIGHT] [-b XMIN,YMIN,XMAX,YMAX]\n"
+    "             [-l LAYERS] [-T TITLE] [-o OUT] [FILE]";
 
 struct opts {
 	double view[2];		/* -v AZ,EL */

@@ -546,6 +546,9 @@ L 1 2 3 2.5" ]
 	$CHECK text "$T/d.svg" layer-legend "ex2 (before)"
 	$CHECK text "$T/d.svg" layer-legend "ex2 (default weights)"
 	$CHECK text "$T/w.svg" layer-legend "ex2 (w3 = 3.900495)"
+	# a solved curve alone meets its weights: nothing to tell them by
+	"$BIN/dmsvg" "$T/w.dm" > "$T/wa.svg"
+	$CHECK text "$T/wa.svg" layer-legend "ex2"
 	# two raised, from the records
 	sed 's/^point 0.1 1 1.5 0$/point 0.1 1 1.5 0 2.5/; s/^point 0.5 4 2.5 0$/point 0.5 4 2.5 0 3/' "$D/ex2" |
 	    "$BIN/dmsvg" > "$T/r.svg"

@@ -102,7 +102,7 @@ bad() {
 	bad dmsvg s 640x0 "WIDTHxHEIGHT, each from 1 to 20000"
 	bad dmsvg v 30 "AZ,EL in degrees"
 	bad dmsvg b 1,0,0,1 "XMIN,YMIN,XMAX,YMAX with XMIN < XMAX and YMIN < YMAX"
-	bad dmsvg l nothing "a list of surface, polygon, curve, knots, points, constraints, legend, faces, edges, all"
+	bad dmsvg l nothing "a list of surface, polygon, curve, knots, points, constraints, legend, faces, edges, axes, grid, scale, all"
 	bad dmrevolve a w "x, y or z"
 	bad dmrevolve A 0,0,0,1 "X,Y,Z,DX,DY,DZ"
 	bad dmrevolve t 1e999 "an angle in degrees"

@@ -1501,7 +1501,10 @@ axis_name(const double d[3])
  * " (w3 = 3.9)" after the label of curve i for the weights its
  * constraints carry that differ from their defaults, the weight of the
  * before curve at T (what dmsolve(1) takes when none is given);
- * " (default weights)" when every weight carried is the default.
+ * " (default weights)" when every weight carried is the default and the
+ * before curve is an earlier one.  A curve that is its own before curve
+ * may be a solved one, which meets its weights (its weight at T is the
+ * constraint's), so that its weights would all look like defaults.
  * Constraints are counted from 1, forces not, as dmsolve -W counts them.
  */
 static void
@@ -1538,7 +1541,7 @@ weights_label(const struct dm_doc *doc, int i, char *buf, size_t size)
 		len = strlen(buf);
 		named++;
 	}
-	if (len + 1 < size && (named || given))
+	if (len + 1 < size && (named || (given && before != &ob->curve)))
 		snprintf(buf + len, size - len, named ? ")" : " (default weights)");
 }
 
