@@ -468,11 +468,11 @@ L 1 2 3 2.5" ]
 	awk -v d="$d" 'BEGIN { exit !(d < 1e-12) }'
 	# the circle is rational: a polyline in pixels, no matrix
 	"$BIN/dmsvg" -l curve "$T/circle.dm" > "$T/c.svg"
-	! grep -q 'matrix' "$T/c.svg"
+	! grep -q 'matrix' "$T/c.svg" || false
 	grep -q '<path id="curve-1" stroke="#1f77b4" d="M ' "$T/c.svg"
 	printf 'curve d4\ndegree 4\ncp 0 0 0\ncp 1 1 0\ncp 2 0 0\ncp 3 1 0\ncp 4 0 0\nend\n' > "$T/d4.dm"
 	"$BIN/dmsvg" -l curve "$T/d4.dm" > "$T/d4.svg"
-	! grep -q 'matrix' "$T/d4.svg"
+	! grep -q 'matrix' "$T/d4.svg" || false
 	# the line's matrix, by hand: its box [0,3] x [0,2.5] with the margin 24
 	# of 640x480, s = min(592 / 3, 432 / 2.5) = 172.8, px = s X + 320 - 1.5 s,
 	# py = -s Y + 240 + 1.25 s; its stroke 1.5 px, 1.5 / s in its units
@@ -502,7 +502,7 @@ L 1 2 3 2.5" ]
 	"$BIN/dmsvg" -s 400x200 -b 0,0,0.8,0.4 -l curve,axes "$T/before.dm" > "$T/b.svg"
 	$CHECK text "$T/b.svg" layer-axes 0.3
 	$CHECK text "$T/b.svg" layer-axes 0.7
-	! grep 'class="label-' "$T/b.svg" | grep -q '0000'
+	! grep 'class="label-' "$T/b.svg" | grep -q '0000' || false
 	# s = 20: 1 and 2 are 20 and 40 px apart, too close; 5 is the step
 	"$BIN/dmsvg" -s 400x200 -b 0,0,20,10 -l curve,axes "$T/before.dm" > "$T/c.svg"
 	[ "$(grep 'class="label-x"' "$T/c.svg" | sed 's/.*>\(.*\)<.*/\1/' | tr '\n' ' ')" = "0 5 10 15 20 " ]
@@ -516,7 +516,7 @@ L 1 2 3 2.5" ]
 	$CHECK text "$T/s.svg" layer-scale 1
 	# an oblique view's axes are no model axes: no names
 	"$BIN/dmsvg" -v 30,40 -l curve,axes "$T/helix.dm" > "$T/h.svg"
-	! grep -q 'class="name-' "$T/h.svg"
+	! grep -q 'class="name-' "$T/h.svg" || false
 }
 
 @test "dmsvg: twenty colours, then the same colours dashed" {
@@ -528,7 +528,7 @@ L 1 2 3 2.5" ]
 	done > "$T/strokes.txt"
 	[ "$(wc -l < "$T/strokes.txt")" -eq 21 ]
 	[ "$(head -n 20 "$T/strokes.txt" | sed 's/.*stroke="\(#[0-9a-f]*\)".*/\1/' | sort -u | wc -l)" -eq 20 ]
-	! head -n 20 "$T/strokes.txt" | grep -q dasharray
+	! head -n 20 "$T/strokes.txt" | grep -q dasharray || false
 	# the 21st has the first's colour and a dash pattern, and so has its legend line
 	c1=$(sed -n 1p "$T/strokes.txt" | sed 's/.*stroke="\(#[0-9a-f]*\)".*/\1/')
 	sed -n 21p "$T/strokes.txt" | grep -q "stroke=\"$c1\".*stroke-dasharray"
@@ -586,6 +586,14 @@ L 1 2 3 2.5" ]
 	# -w of a mesh too
 	printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > "$T/t.obj"
 	[ "$("$BIN/dmsvg" -w -s 100x100 -b 0,0,1,1 "$T/t.obj")" = "0,0,1,1" ]
+}
+
+@test "dmsvg: a window too wide for doubles: no nan or inf in the picture or from -w" {
+	printf 'curve\ndegree 1\ncp -1e308 -1e308 0\ncp 1e308 1e308 0\nend\n' > "$T/huge.dm"
+	"$BIN/dmsvg" -l all -T huge "$T/huge.dm" > "$T/h.svg"
+	$CHECK xml "$T/h.svg"
+	! grep -qi 'nan\|inf' "$T/h.svg" || false
+	[ "$("$BIN/dmsvg" -w "$T/huge.dm")" = "-1e+308,-1e+308,1e+308,1e+308" ]
 }
 
 @test "dmsvg: a drag's move goes from the point picked to the target; a point's from its square" {

@@ -1183,7 +1183,15 @@ exact_curve(struct dm_out *o, const struct svg_view *v, const struct dm_doc *doc
 	double q[4][2], m[6];
 	int j, k, np;
 
-	if (c->rational || c->p > 3)
+	/* px = s X + (W/2 - s cx), py = -s Y + (H/2 + s cy) */
+	m[0] = v->scale;
+	m[1] = m[2] = 0;
+	m[3] = -v->scale;
+	m[4] = 0.5 * v->width - v->scale * (0.5 * (v->x0 + v->x1));
+	m[5] = 0.5 * v->height + v->scale * (0.5 * (v->y0 + v->y1));
+	/* a window too wide for doubles (s = 0) has no matrix: sampled, as before */
+	if (c->rational || c->p > 3 || !(v->scale > 0) || !isfinite(CURVE_WIDTH / v->scale) ||
+	    !isfinite(m[4]) || !isfinite(m[5]))
 		return 1;
 	if (knot_bezier(c, &bz, &e2) < 0) {
 		if (e2.cls != DM_ENOMEM)
@@ -1191,12 +1199,6 @@ exact_curve(struct dm_out *o, const struct svg_view *v, const struct dm_doc *doc
 		*e = e2;
 		return -1;
 	}
-	/* px = s X + (W/2 - s cx), py = -s Y + (H/2 + s cy) */
-	m[0] = v->scale;
-	m[1] = m[2] = 0;
-	m[3] = -v->scale;
-	m[4] = 0.5 * v->width - v->scale * (0.5 * (v->x0 + v->x1));
-	m[5] = 0.5 * v->height + v->scale * (0.5 * (v->y0 + v->y1));
 	for (k = 0; k < 6; k++)
 		num_format(num[k], m[k] + 0.0);
 	num_format(num[6], CURVE_WIDTH / v->scale);
@@ -1455,8 +1457,8 @@ frame_ticks(struct frame *f, const struct svg_view *v)
 {
 	static const int mant[3] = { 1, 2, 5 };
 	char buf[NUM_MAXLEN + 1];
-	double box[4], want = TICK_MINPX / v->scale, l;
-	int e0, i, chars;
+	double box[4], want = TICK_MINPX / v->scale;
+	int e0, i, chars, l;
 	long k;
 
 	f->step = 0;
@@ -1477,7 +1479,7 @@ frame_ticks(struct frame *f, const struct svg_view *v)
 		chars = 0;
 		for (k = f->kx0; k <= f->kx1; k++)
 			if ((l = tick_text(f, k, buf)) > chars)
-				chars = (int)l;
+				chars = l;
 		if (chars * LABEL_CHAR + 8 <= f->step * v->scale)
 			return;
 	}
@@ -1607,8 +1609,8 @@ frame_layout(struct frame *f, const struct dm_doc *doc, const struct svg_view *v
     int layers, const char *title)
 {
 	char buf[NUM_MAXLEN + 1];
-	double left = 0, top = 0, right = 0, below = 0, l;
-	int chars = 0;
+	double left = 0, top = 0, right = 0, below = 0;
+	int chars = 0, l;
 	long k;
 
 	memset(f, 0, sizeof *f);
@@ -1617,7 +1619,7 @@ frame_layout(struct frame *f, const struct dm_doc *doc, const struct svg_view *v
 	if (layers & SVG_AXES) {
 		for (k = f->ky0; f->step > 0 && k <= f->ky1; k++)
 			if ((l = tick_text(f, k, buf)) > chars)
-				chars = (int)l;
+				chars = l;
 		f->xname = axis_name(v->r);
 		f->yname = axis_name(v->u);
 		left = FRAME_PAD + (f->yname ? NAME_ROW : 0) + chars * LABEL_CHAR +
@@ -1881,6 +1883,15 @@ svg_shown(const struct svg_view *v, double box[4])
 	double hw = 0.5 * v->width / v->scale, hh = 0.5 * v->height / v->scale;
 	double cx = 0.5 * (v->x0 + v->x1), cy = 0.5 * (v->y0 + v->y1);
 
+	if (!isfinite(cx - hw) || !isfinite(cx + hw) || !isfinite(cy - hh) ||
+	    !isfinite(cy + hh)) {
+		/* a window too wide for doubles: itself, the nearest there is */
+		box[0] = v->x0;
+		box[1] = v->y0;
+		box[2] = v->x1;
+		box[3] = v->y1;
+		return;
+	}
 	box[0] = cx - hw;
 	box[1] = cy - hh;
 	box[2] = cx + hw;

@@ -89,7 +89,8 @@ void svg_fit(struct svg_view *v, const struct dm_doc *doc, int layers);
  * view coordinates that the plot's edges show, [cx - W/2s, cx + W/2s] x
  * [cy - H/2s, cy + H/2s] about the window's centre (cx, cy).  Two pictures
  * drawn with the same such box (or the union of two) and the same size
- * share one transform.  O(1).
+ * share one transform.  A window too wide for doubles is given as it is.
+ * O(1).
  */
 void svg_shown(const struct svg_view *v, double box[4]);
 
