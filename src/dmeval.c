@@ -20,6 +20,7 @@ static const char usage[] =
 
 #define MAXPARAM 1000000000L	/* most parameters per direction of -n */
 #define MAXOPT 4096		/* most -t and -p options */
+#define GRID_BLOCK 256		/* parameters of -n evaluated together */
 
 struct params {
 	long n, nu, nv;		/* -n: curves, and the surface grid */
@@ -181,6 +182,34 @@ proj_row(struct dm_out *o, const double *t, int dim, const double pt[3], double 
 	out_char(o, '\n');
 }
 
+/*
+ * -n N points of a curve, evaluated a block at a time (curve_points_at:
+ * the same numbers as curve_row's, with the divisions of consecutive
+ * points overlapping), then written.
+ */
+static void
+curve_grid(struct dm_out *o, const struct dm_curve *c, const struct params *pa)
+{
+	double t[GRID_BLOCK], D[3 * GRID_BLOCK], a = curve_tmin(c), b = curve_tmax(c);
+	long i0;
+	int i, m, hint = -1;
+
+	for (i0 = 0; i0 < pa->n; i0 += m) {
+		m = pa->n - i0 < GRID_BLOCK ? (int)(pa->n - i0) : GRID_BLOCK;
+		for (i = 0; i < m; i++)
+			t[i] = lerp_param(a, b, i0 + i, pa->n);
+		curve_points_at(c, t, m, &hint, D);
+		for (i = 0; i < m; i++) {
+			if (pa->u) {
+				out_num(o, t[i]);
+				out_char(o, ' ');
+			}
+			out_nums(o, D + 3 * i, 3);
+			out_char(o, '\n');
+		}
+	}
+}
+
 static void
 eval_curve(struct dm_out *o, const struct dm_curve *c, const struct params *pa)
 {
@@ -200,6 +229,10 @@ eval_curve(struct dm_out *o, const struct dm_curve *c, const struct params *pa)
 			curve_row(o, c, pa->t[k][0], &hint, pa);
 		for (i = 0; pa->file && i < pa->fn[1]; i++)
 			curve_row(o, c, pa->fv[1][i], &hint, pa);
+		return;
+	}
+	if (pa->d == 0) {
+		curve_grid(o, c, pa);
 		return;
 	}
 	for (i = 0; i < pa->n; i++)

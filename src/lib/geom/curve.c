@@ -105,6 +105,82 @@ point_in_span(const struct dm_curve *c, int s, double t, double out[3])
 	}
 }
 
+/*
+ * point_in_span for p = 3 with A2.2 written out: basis_funs's operations
+ * and then point_in_span's, each on the same operands in the same order
+ * (so the same bits), on values kept in registers instead of N[], left[]
+ * and right[] in memory behind loops of variable bounds.  The sums start
+ * from 0 as there (0 + -0 is +0).
+ */
+static void
+point_in_span3(const struct dm_curve *c, int s, double u, double out[3])
+{
+	const double *U = c->U, *P = c->P + 4 * (s - 3);
+	double l1, l2, l3, r1, r2, r3, n0, n1, n2, n3, t, sv, h0, h1, h2, h3;
+
+	l1 = u - U[s];
+	r1 = U[s + 1] - u;
+	t = 1.0 / (r1 + l1);
+	n0 = 0.0 + r1 * t;
+	n1 = l1 * t;
+	l2 = u - U[s - 1];
+	r2 = U[s + 2] - u;
+	t = n0 / (r1 + l2);
+	n0 = 0.0 + r1 * t;
+	sv = l2 * t;
+	t = n1 / (r2 + l1);
+	n1 = sv + r2 * t;
+	n2 = l1 * t;
+	l3 = u - U[s - 2];
+	r3 = U[s + 3] - u;
+	t = n0 / (r1 + l3);
+	n0 = 0.0 + r1 * t;
+	sv = l3 * t;
+	t = n1 / (r2 + l2);
+	n1 = sv + r2 * t;
+	sv = l2 * t;
+	t = n2 / (r3 + l1);
+	n2 = sv + r3 * t;
+	n3 = l1 * t;
+	n0 *= P[3];
+	n1 *= P[7];
+	n2 *= P[11];
+	n3 *= P[15];
+	h0 = 0.0 + n0 * P[0] + n1 * P[4] + n2 * P[8] + n3 * P[12];
+	h1 = 0.0 + n0 * P[1] + n1 * P[5] + n2 * P[9] + n3 * P[13];
+	h2 = 0.0 + n0 * P[2] + n1 * P[6] + n2 * P[10] + n3 * P[14];
+	if (!c->rational) {
+		out[0] = h0;
+		out[1] = h1;
+		out[2] = h2;
+		return;
+	}
+	h3 = 0.0 + n0 + n1 + n2 + n3;
+	out[0] = h0 / h3;
+	out[1] = h1 / h3;
+	out[2] = h2 / h3;
+}
+
+void
+curve_points_at(const struct dm_curve *c, const double *t, int n, int *hint,
+    double *out)
+{
+	const double *U = c->U;
+	int i, s;
+
+	for (i = 0; i < n; i++, out += 3) {
+		double u = clamp_domain(c, t[i]);
+		/* find_span_hint's first test, taken here without the call */
+		s = *hint;
+		if (!(s >= c->p && s < c->n && U[s] <= u && u < U[s + 1]))
+			s = find_span_hint(c->n, c->p, u, U, hint);
+		if (c->p == 3)
+			point_in_span3(c, s, u, out);
+		else
+			point_in_span(c, s, u, out);
+	}
+}
+
 void
 curve_point(const struct dm_curve *c, double t, double out[3])
 {

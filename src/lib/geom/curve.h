@@ -62,6 +62,16 @@ void curve_point_at(const struct dm_curve *c, double t, int *hint, double out[3]
 void curve_derivs_at(const struct dm_curve *c, double t, int d, int *hint, double *out);
 
 /*
+ * curve_point_at at n parameters t[0..n) into out[3 i .. 3 i + 2]: the
+ * same bits, point by point, as n calls, with the loop's set-up paid
+ * once and the cubic's basis (A2.2) written out, its divisions of
+ * consecutive points free to overlap.  O(n p^2) while the parameters
+ * stay in the hinted span or the next.
+ */
+void curve_points_at(const struct dm_curve *c, const double *t, int n, int *hint,
+    double *out);
+
+/*
  * C and its derivatives up to order d (d <= DM_MAXDEG): out[3*k .. 3*k+2]
  * is the k-th derivative.  A3.2 for non-rational, A4.2 for rational curves.
  * No allocation.
