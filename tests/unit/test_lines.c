@@ -133,6 +133,21 @@ test_nul(void)
 	fails_at("a NUL byte is refused at its line", s1, sizeof s1 - 1, 2, DM_EINPUT, "NUL");
 	fails_at("a NUL byte on the first line", s2, sizeof s2 - 1, 1, DM_EINPUT, "NUL");
 	fails_at("a NUL byte in a comment is refused too", s3, sizeof s3 - 1, 2, DM_EINPUT, "NUL");
+	/* the tokenizer finds them as it goes: wherever in the line they are */
+	{
+		static const char s4[] = "a b\n  \0 c\n";
+		static const char s5[] = "a b\nc d#e \0\n";
+		static const char s6[] = "a\nb c \0\r\n";
+		static const char s7[] = "\357\273\277\0a\n";
+		static const char s8[] = "a\nb\n\t\0\n";
+		static const char s9[] = "a\nb c\0\n";
+		fails_at("a NUL byte among the spaces before a token", s4, sizeof s4 - 1, 2, DM_EINPUT, "NUL");
+		fails_at("a NUL byte after a comment glued to a token", s5, sizeof s5 - 1, 2, DM_EINPUT, "NUL");
+		fails_at("a NUL byte before the CR", s6, sizeof s6 - 1, 2, DM_EINPUT, "NUL");
+		fails_at("a NUL byte after the byte-order mark", s7, sizeof s7 - 1, 1, DM_EINPUT, "NUL");
+		fails_at("a NUL byte in a line of spaces", s8, sizeof s8 - 1, 3, DM_EINPUT, "NUL");
+		fails_at("a NUL byte last in a line", s9, sizeof s9 - 1, 2, DM_EINPUT, "NUL");
+	}
 }
 
 /*

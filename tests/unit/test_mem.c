@@ -59,5 +59,34 @@ main(void)
 	ok(w == NULL && v[n - 1] == (double)(n - 1),
 	    "a growth past SIZE_MAX fails and leaves the block as it was");
 	free(v);
+
+	/* Appending k at a time: every value kept, the limit all or none. */
+	{
+		struct mem_dvec d = { NULL, 0, 0 };
+		double x[7] = { 0 };
+		size_t k, j;
+		int r = 0;
+
+		bad = 0;
+		for (k = 0; k < 1000 && r == 0; k++) {
+			for (j = 0; j < 7; j++)
+				x[j] = (double)(7 * k + j);
+			r = mem_dvec_append(&d, x, 7, 7000);
+		}
+		for (j = 0; j < d.n; j++)
+			bad += d.v[j] != (double)j;
+		ok(r == 0 && d.n == 7000 && bad == 0 && d.cap <= 7000,
+		    "mem_dvec_append: 1000 appends of 7 up to the limit of 7000 (n %zu, cap %zu, %zu wrong)",
+		    d.n, d.cap, bad);
+		r = mem_dvec_append(&d, x, 1, 7000);
+		ok(r == -1 && d.n == 7000, "one past the limit is refused, the array unchanged");
+		free(d.v);
+		memset(&d, 0, sizeof d);
+		for (k = 0; k < 9; k++)
+			r = mem_dvec_append(&d, x, 7, 60);
+		ok(r == -1 && d.n == 56 && d.cap == 60,
+		    "an append the limit cannot hold whole adds nothing (n %zu)", d.n);
+		free(d.v);
+	}
 	return tap_done("test_mem");
 }

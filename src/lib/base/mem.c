@@ -122,6 +122,30 @@ mem_dvec_push(struct mem_dvec *d, double x, size_t limit)
 	return 0;
 }
 
+int
+mem_dvec_append(struct mem_dvec *d, const double *x, size_t k, size_t limit)
+{
+	size_t i;
+
+	if (k > d->cap - d->n) {
+		size_t cap = d->cap ? 2 * d->cap : 64;
+		double *v;
+		while (cap < d->n + k && cap < limit)
+			cap *= 2;
+		if (cap > limit)
+			cap = limit;
+		if (k > cap - d->n || d->n > cap)
+			return -1;
+		if ((v = mem_grow(d->v, d->n, cap, sizeof *v)) == NULL)
+			return -1;
+		d->v = v;
+		d->cap = cap;
+	}
+	for (i = 0; i < k; i++)
+		d->v[d->n++] = x[i];
+	return 0;
+}
+
 double *
 mem_work(size_t count, size_t width, const char *what, struct dm_err *e)
 {

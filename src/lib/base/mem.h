@@ -48,4 +48,7 @@ struct mem_dvec {
  */
 int mem_dvec_push(struct mem_dvec *d, double x, size_t limit);
 
+/* Append x[0..k) the same way, all or none.  Amortised O(k). */
+int mem_dvec_append(struct mem_dvec *d, const double *x, size_t k, size_t limit);
+
 #endif

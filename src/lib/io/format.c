@@ -41,6 +41,7 @@ struct parser {
 	/* the stiffness block */
 	struct dm_stiffness *stiff;
 	int have_alpha, have_beta, have_band, nrows;
+	size_t lastkw;		/* the keywords[] entry of the line before */
 };
 
 #define FILE_LINE(ps) (ps)->in.name, (ps)->in.lineno
@@ -225,7 +226,7 @@ static int
 read_cp(struct parser *ps)
 {
 	double x[4];
-	int k, n = ntok(ps) - 1;
+	int n = ntok(ps) - 1;
 	size_t have = ps->cp.n / 4;
 
 	if (n != 3 && n != 4)
@@ -249,9 +250,8 @@ read_cp(struct parser *ps)
 	if (have >= (size_t)DM_MAXCP)
 		return dm_errc(ps->e, DM_ELIMIT, FILE_LINE(ps),
 		    "more than %ld control points", (long)DM_MAXCP);
-	for (k = 0; k < 4; k++)
-		if (mem_dvec_push(&ps->cp, x[k], 4 * (size_t)DM_MAXCP) < 0)
-			return nomem(ps);
+	if (mem_dvec_append(&ps->cp, x, 4, 4 * (size_t)DM_MAXCP) < 0)
+		return nomem(ps);
 	return 0;
 }
 
@@ -666,17 +666,26 @@ known_keyword(const char *k)
 	return record_kind(k) != DM_REC_NKIND;
 }
 
-/* One line in the block being read: -2 when its keyword has no place here. */
+/*
+ * One line in the block being read: -2 when its keyword has no place here.
+ * The keyword of the line before is tried first: a block is mostly a run
+ * of cp lines.  No keyword is in the table twice for one block, so that
+ * is the entry the search would find.
+ */
 static int
 parse_line(struct parser *ps)
 {
 	const char *kw = tok(ps, 0);
-	size_t i;
+	size_t i = ps->lastkw;
 	int r;
 
+	if (keywords[i].block == ps->block && strcmp(keywords[i].name, kw) == 0)
+		return keywords[i].line(ps);
 	for (i = 0; i < NKEYWORDS; i++)
-		if (keywords[i].block == ps->block && strcmp(keywords[i].name, kw) == 0)
+		if (keywords[i].block == ps->block && strcmp(keywords[i].name, kw) == 0) {
+			ps->lastkw = i;
 			return keywords[i].line(ps);
+		}
 	if (ps->block == TOP && (r = record_line(ps)) <= 0)
 		return r;
 	return -2;

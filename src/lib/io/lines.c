@@ -72,29 +72,48 @@ fill(struct lines *l, struct dm_err *e)
 	return 1;
 }
 
-/* Split the line s (NUL-terminated, no LF) into tokens; drop a comment. */
-static void
-tokenize(struct lines *l, char *s)
+/*
+ * What each byte is to the tokenizer: text, a separator, the start of a
+ * comment, the end of the line; with '#' as text when l->nohash.
+ */
+enum { C_TEXT, C_SPACE, C_HASH, C_END };
+static const unsigned char CLASS_HASH[256] = {
+	['\0'] = C_END, ['\t'] = C_SPACE, [' '] = C_SPACE, ['#'] = C_HASH
+};
+static const unsigned char CLASS_NOHASH[256] = {
+	['\0'] = C_END, ['\t'] = C_SPACE, [' '] = C_SPACE
+};
+
+/*
+ * Split the line s..end (a NUL at end, no LF) into tokens; drop a
+ * comment.  One look at each byte, the check for a NUL byte inside the
+ * line among them: -1 when there is one (in a comment too), else 0.
+ */
+static int
+tokenize(struct lines *l, char *s, const char *end)
 {
-	int hash = l->nohash ? '\0' : '#';
+	const unsigned char *cls = l->nohash ? CLASS_NOHASH : CLASS_HASH;
+	int k;
 
 	l->ntok = 0;
 	for (;;) {
-		while (*s == ' ' || *s == '\t')
+		while ((k = cls[(unsigned char)*s]) == C_SPACE)
 			s++;
-		if (*s == '\0' || *s == hash)
-			break;
+		if (k == C_END)
+			return s == end ? 0 : -1;
+		if (k == C_HASH)
+			return memchr(s, '\0', (size_t)(end - s)) != NULL ? -1 : 0;
 		l->tok[l->ntok] = s;
-		while (*s != '\0' && *s != ' ' && *s != '\t' && *s != hash)
+		while ((k = cls[(unsigned char)*s]) == C_TEXT)
 			s++;
 		l->toklen[l->ntok] = (size_t)(s - l->tok[l->ntok]);
 		l->ntok++;
-		if (*s == hash && hash != '\0') {
+		if (k == C_HASH) {
 			*s = '\0';
-			break;
+			return memchr(s + 1, '\0', (size_t)(end - s - 1)) != NULL ? -1 : 0;
 		}
-		if (*s == '\0')
-			break;
+		if (k == C_END)
+			return s == end ? 0 : -1;
 		*s++ = '\0';
 	}
 }
@@ -133,8 +152,7 @@ lines_next(struct lines *l, struct dm_err *e)
 			    "line longer than %d bytes", DM_MAXLINE);
 		l->start += len + (nl < l->buf + l->end);
 		l->lineno++;
-		if (memchr(line, '\0', len) != NULL)
-			return dm_errf(e, l->name, l->lineno, "NUL byte in line");
+		/* a CR before the LF and a byte-order mark are not NUL bytes */
 		if (len > 0 && line[len - 1] == '\r')
 			len--;
 		/* a UTF-8 byte-order mark, as Windows editors write it: once, first */
@@ -143,7 +161,8 @@ lines_next(struct lines *l, struct dm_err *e)
 			len -= 3;
 		}
 		line[len] = '\0';
-		tokenize(l, line);
+		if (tokenize(l, line, line + len) < 0)
+			return dm_errf(e, l->name, l->lineno, "NUL byte in line");
 		if (l->ntok == 0 && strspn(line, " \t") == len)
 			l->blank++;
 	} while (l->ntok == 0);
