@@ -128,6 +128,10 @@ basis_funs(int s, double u, int p, const double *U, double *N)
 	double left[DM_MAXDEG + 1], right[DM_MAXDEG + 1], saved, temp;
 	int j, r;
 
+	if (p == 3) {
+		basis_funs3(s, u, U, N);
+		return;
+	}
 	N[0] = 1.0;
 	for (j = 1; j <= p; j++) {
 		left[j] = u - U[s + 1 - j];

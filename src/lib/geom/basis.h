@@ -49,6 +49,44 @@ int find_span_hint(int n, int p, double u, const double *U, int *hint);
 void basis_funs(int s, double u, int p, const double *U, double *N);
 
 /*
+ * basis_funs for p = 3 written out, inline: the loop's operations on the
+ * same operands in the same order (so the same bits; tests/unit/
+ * test_block.c holds it to the loop), with no loop bounds to test and,
+ * inlined into a caller whose N is local, no N, left or right in memory.
+ * The cubic is most of what the tools evaluate.  O(1).
+ */
+static inline void
+basis_funs3(int s, double u, const double *U, double *N)
+{
+	double l1, l2, l3, r1, r2, r3, n0, n1, n2, t, sv;
+
+	l1 = u - U[s];
+	r1 = U[s + 1] - u;
+	t = 1.0 / (r1 + l1);	/* N[0] = 1 over the first divisor */
+	n0 = 0.0 + r1 * t;	/* saved starts at 0: 0 + -0 is +0 */
+	n1 = l1 * t;
+	l2 = u - U[s - 1];
+	r2 = U[s + 2] - u;
+	t = n0 / (r1 + l2);
+	n0 = 0.0 + r1 * t;
+	sv = l2 * t;
+	t = n1 / (r2 + l1);
+	n1 = sv + r2 * t;
+	n2 = l1 * t;
+	l3 = u - U[s - 2];
+	r3 = U[s + 3] - u;
+	t = n0 / (r1 + l3);
+	N[0] = 0.0 + r1 * t;
+	sv = l3 * t;
+	t = n1 / (r2 + l2);
+	N[1] = sv + r2 * t;
+	sv = l2 * t;
+	t = n2 / (r3 + l1);
+	N[2] = sv + r3 * t;
+	N[3] = l1 * t;
+}
+
+/*
  * A2.3: ders[k * (p + 1) + j] = k-th derivative of N[s-p+j] at u, for
  * k = 0..nd.  Orders above p are zero.  nd <= DM_MAXDEG.
  */

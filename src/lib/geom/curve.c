@@ -79,7 +79,7 @@ clamp_domain(const struct dm_curve *c, double t)
 
 /* C(t) in span s (A3.1, or A4.1 in homogeneous coordinates w x, w y, w z, w). */
 static void
-point_in_span(const struct dm_curve *c, int s, double t, double out[3])
+point_in_span_p(const struct dm_curve *c, int s, double t, double out[3])
 {
 	double N[DM_MAXDEG + 1], h[4] = { 0, 0, 0, 0 };
 	const double *P;
@@ -106,42 +106,23 @@ point_in_span(const struct dm_curve *c, int s, double t, double out[3])
 }
 
 /*
- * point_in_span for p = 3 with A2.2 written out: basis_funs's operations
- * and then point_in_span's, each on the same operands in the same order
- * (so the same bits), on values kept in registers instead of N[], left[]
- * and right[] in memory behind loops of variable bounds.  The sums start
+ * point_in_span_p for p = 3 with A2.2 inline (basis_funs3) and the sums
+ * written out: its operations on the same operands in the same order (so
+ * the same bits), on values kept in registers instead of N[], left[] and
+ * right[] in memory behind loops of variable bounds.  The sums start
  * from 0 as there (0 + -0 is +0).
  */
 static void
 point_in_span3(const struct dm_curve *c, int s, double u, double out[3])
 {
 	const double *U = c->U, *P = c->P + 4 * (s - 3);
-	double l1, l2, l3, r1, r2, r3, n0, n1, n2, n3, t, sv, h0, h1, h2, h3;
+	double N[4], n0, n1, n2, n3, h0, h1, h2, h3;
 
-	l1 = u - U[s];
-	r1 = U[s + 1] - u;
-	t = 1.0 / (r1 + l1);
-	n0 = 0.0 + r1 * t;
-	n1 = l1 * t;
-	l2 = u - U[s - 1];
-	r2 = U[s + 2] - u;
-	t = n0 / (r1 + l2);
-	n0 = 0.0 + r1 * t;
-	sv = l2 * t;
-	t = n1 / (r2 + l1);
-	n1 = sv + r2 * t;
-	n2 = l1 * t;
-	l3 = u - U[s - 2];
-	r3 = U[s + 3] - u;
-	t = n0 / (r1 + l3);
-	n0 = 0.0 + r1 * t;
-	sv = l3 * t;
-	t = n1 / (r2 + l2);
-	n1 = sv + r2 * t;
-	sv = l2 * t;
-	t = n2 / (r3 + l1);
-	n2 = sv + r3 * t;
-	n3 = l1 * t;
+	basis_funs3(s, u, U, N);
+	n0 = N[0];
+	n1 = N[1];
+	n2 = N[2];
+	n3 = N[3];
 	n0 *= P[3];
 	n1 *= P[7];
 	n2 *= P[11];
@@ -161,6 +142,16 @@ point_in_span3(const struct dm_curve *c, int s, double u, double out[3])
 	out[2] = h2 / h3;
 }
 
+/* C(t) in span s: the cubic's own code, or any degree's. */
+static void
+point_in_span(const struct dm_curve *c, int s, double t, double out[3])
+{
+	if (c->p == 3)
+		point_in_span3(c, s, t, out);
+	else
+		point_in_span_p(c, s, t, out);
+}
+
 void
 curve_points_at(const struct dm_curve *c, const double *t, int n, int *hint,
     double *out)
@@ -174,10 +165,7 @@ curve_points_at(const struct dm_curve *c, const double *t, int n, int *hint,
 		s = *hint;
 		if (!(s >= c->p && s < c->n && U[s] <= u && u < U[s + 1]))
 			s = find_span_hint(c->n, c->p, u, U, hint);
-		if (c->p == 3)
-			point_in_span3(c, s, u, out);
-		else
-			point_in_span(c, s, u, out);
+		point_in_span(c, s, u, out);
 	}
 }
 
