@@ -13,6 +13,7 @@
  *    the callback's stop (the walk ends at once with its value), and the
  *    span shortcuts (a straight curve, a curve beyond the box).
  */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -276,6 +277,83 @@ test_dist_extent(void)
 	    "extent: a later NaN is passed over, the rest of its point counts");
 }
 
+/*
+ * seg_beyond2 against seg_dist2 > tol: random segments at every scale,
+ * the tolerance the distance itself and a few ulps around it (where the
+ * squares cannot decide), and the edges: under- and overflowing squares,
+ * zero, negative, nan and inf tolerances, nan and inf coordinates.
+ */
+/* seg_dist3 as it was written, with fmin and fmax. */
+static double
+ref_dist3(const double x[3], const double a[3], const double b[3])
+{
+	double ab[3], ax[3], l2 = 0, s = 0, d = 0;
+	int k;
+
+	for (k = 0; k < 3; k++) {
+		ab[k] = b[k] - a[k];
+		ax[k] = x[k] - a[k];
+		l2 += ab[k] * ab[k];
+		s += ab[k] * ax[k];
+	}
+	s = l2 > 0 ? fmin(1, fmax(0, s / l2)) : 0;
+	for (k = 0; k < 3; k++)
+		d += (ax[k] - s * ab[k]) * (ax[k] - s * ab[k]);
+	return sqrt(d);
+}
+
+static void
+test_beyond(void)
+{
+	static const double odd[] = { 0, -1, NAN, INFINITY, 0x1p-401, 0x1p-400, 0x1p400,
+	    0x1p401, 1e-310, 1e300, DBL_MAX };
+	double x[2], a[2], b[2], d, tol;
+	long n = 0, near = 0, bad = 0;
+	int i, k, j;
+
+	for (i = 0; i < 20000; i++) {
+		double sc = ldexp(1, rnd_int(-560, 560));
+		for (k = 0; k < 2; k++) {
+			x[k] = rnd_in(-1, 1) * sc;
+			a[k] = rnd_in(-1, 1) * sc;
+			b[k] = i % 7 == 0 ? a[k] : rnd_in(-1, 1) * sc;
+		}
+		if (i % 97 == 0)
+			x[i % 2] = i % 3 ? NAN : -INFINITY;
+		d = seg_dist2(x, a, b);
+		for (j = -3; j <= 3 + (int)(sizeof odd / sizeof odd[0]); j++) {
+			if (j <= 3) {
+				tol = d;
+				for (k = 0; k < abs(j); k++)
+					tol = nextafter(tol, j < 0 ? 0 : INFINITY);
+				near++;
+			} else if (j - 4 < (int)(sizeof odd / sizeof odd[0]))
+				tol = odd[j - 4];
+			else
+				tol = d * rnd_in(0.5, 2);
+			n++;
+			bad += seg_beyond2(x, a, b, tol) != (seg_dist2(x, a, b) > tol);
+		}
+	}
+	ok(bad == 0, "seg_beyond2 = seg_dist2 > tol at %ld cases, %ld of them within 3 ulps of the distance",
+	    n, near);
+	bad = 0;
+	for (i = 0; i < 20000; i++) {
+		double x3[3], a3[3], b3[3], u, v;
+		for (k = 0; k < 3; k++) {
+			a3[k] = rnd_int(-2, 2) * (i % 5 ? rnd() : 1);
+			b3[k] = i % 6 == 0 ? a3[k] : rnd_int(-2, 2) * (i % 3 ? rnd() : 1);
+			x3[k] = i % 4 == 0 ? (k ? a3[k] : -0.0) : rnd_int(-3, 3) * rnd();
+		}
+		if (i % 101 == 0)
+			x3[i % 3] = NAN;
+		u = seg_dist3(x3, a3, b3);
+		v = ref_dist3(x3, a3, b3);
+		bad += memcmp(&u, &v, sizeof u) != 0;
+	}
+	ok(bad == 0, "seg_dist3 = as written with fmin and fmax, bit for bit, ends and zeros included");
+}
+
 static void
 test_params(void)
 {
@@ -516,6 +594,7 @@ main(void)
 	if (r.t == NULL || r.x == NULL)
 		return 1;
 	test_dist_extent();
+	test_beyond();
 	test_params();
 	test_random(&r);
 	test_isocurves(&r);

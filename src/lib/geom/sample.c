@@ -29,21 +29,62 @@ extent_add(struct dm_extent *x, int dim, const double *P, size_t n,
 	}
 }
 
-double
-seg_dist2(const double x[2], const double a[2], const double b[2])
+/* The vector from the closest point of the segment ab (a when a = b) to x. */
+static void
+seg_offset2(const double x[2], const double a[2], const double b[2], double off[2])
 {
 	double d[2] = { b[0] - a[0], b[1] - a[1] };
 	double e[2] = { x[0] - a[0], x[1] - a[1] };
 	double dd = d[0] * d[0] + d[1] * d[1], s;
 
-	if (dd == 0)
-		return hypot(e[0], e[1]);
+	if (dd == 0) {
+		off[0] = e[0];
+		off[1] = e[1];
+		return;
+	}
 	s = (e[0] * d[0] + e[1] * d[1]) / dd;
 	if (s < 0)
 		s = 0;
 	if (s > 1)
 		s = 1;
-	return hypot(e[0] - s * d[0], e[1] - s * d[1]);
+	off[0] = e[0] - s * d[0];
+	off[1] = e[1] - s * d[1];
+}
+
+double
+seg_dist2(const double x[2], const double a[2], const double b[2])
+{
+	double off[2];
+
+	seg_offset2(x, a, b, off);
+	return hypot(off[0], off[1]);
+}
+
+/*
+ * Where no square under- or overflows (|offsets| <= 2^500, tol in
+ * [2^-400, 2^400]), d2 = X X + Y Y is h^2 (1 + r), |r| < 2^-51, h the
+ * exact distance, and tol tol is tol^2 (1 + r'), |r'| <= 2^-53: when d2
+ * clears tol tol by a factor 1 +- 2^-40, h clears tol by more than
+ * 2^-42 of it, far beyond hypot's error (under an ulp, 2^-52 of h), and
+ * hypot's result is on the same side of tol as h.  Near tol, or outside
+ * that range (nan and inf too), hypot itself decides.
+ */
+int
+seg_beyond2(const double x[2], const double a[2], const double b[2], double tol)
+{
+	double off[2], d2, t2;
+
+	seg_offset2(x, a, b, off);
+	if (tol >= 0x1p-400 && tol <= 0x1p400 && fabs(off[0]) <= 0x1p500 &&
+	    fabs(off[1]) <= 0x1p500) {
+		d2 = off[0] * off[0] + off[1] * off[1];
+		t2 = tol * tol;
+		if (d2 > t2 * (1 + 0x1p-40))
+			return 1;
+		if (d2 < t2 * (1 - 0x1p-40))
+			return 0;
+	}
+	return hypot(off[0], off[1]) > tol;
 }
 
 double
@@ -58,7 +99,15 @@ seg_dist3(const double x[3], const double a[3], const double b[3])
 		l2 += ab[k] * ab[k];
 		s += ab[k] * ax[k];
 	}
-	s = l2 > 0 ? fmin(1, fmax(0, s / l2)) : 0;
+	/*
+	 * fmin(1, fmax(0, s / l2)) without the calls: the same value but
+	 * for the sign of a zero, which the squares below do not see.
+	 */
+	if (l2 > 0) {
+		s /= l2;
+		s = s > 0 ? (s < 1 ? s : 1) : 0;
+	} else
+		s = 0;
 	for (k = 0; k < 3; k++)
 		d += (ax[k] - s * ab[k]) * (ax[k] - s * ab[k]);
 	return sqrt(d);
@@ -133,10 +182,13 @@ point(const struct walk *w, double t, double *x)
 	map(w, p, x);
 }
 
-static double
-dist(const struct walk *w, const double *x, const double *a, const double *b)
+/* Whether x is farther than the tolerance from the chord ab. */
+static int
+beyond_tol(const struct walk *w, const double *x, const double *a, const double *b)
 {
-	return w->o->dim == 2 ? seg_dist2(x, a, b) : seg_dist3(x, a, b);
+	if (w->o->dim == 2)
+		return seg_beyond2(x, a, b, w->o->tol);
+	return seg_dist3(x, a, b) > w->o->tol;
 }
 
 /*
@@ -204,7 +256,7 @@ hull_simple(const struct walk *w, int i, const double *a, const double *b)
 	for (r = r0; r <= r1; r++)
 		for (c = c0; c <= c1; c++) {
 			map(w, P + 4 * ((long)r * nv + c), x);
-			if (flat && dist(w, x, a, b) > w->o->tol)
+			if (flat && beyond_tol(w, x, a, b))
 				flat = 0;
 			if (w->o->box != NULL)
 				beyond(w, x, side);
@@ -221,8 +273,10 @@ piece(const struct walk *w, double t0, const double *x0, double t1,
     const double *x1, int depth)
 {
 	const struct sample_opts *o = w->o;
-	double tq[3], q[3][3], tm, worst = 0;
+	double tq[3], q[3][3], tm;
 	int np = o->probe == SAMPLE_MID ? 1 : 3, mid = np / 2, k, rc;
+	/* the farthest probe against tol, as fmax from 0 would have it */
+	int worse = 0 > o->tol;
 	int side[6] = { 1, 1, 1, 1, 1, 1 }, far;
 
 	/* nothing would be done with probes here */
@@ -232,7 +286,7 @@ piece(const struct walk *w, double t0, const double *x0, double t1,
 		tq[k] = o->probe == SAMPLE_MID ? 0.5 * (t0 + t1) :
 		    t0 + (t1 - t0) * (k + 1) / 4;
 		point(w, tq[k], q[k]);
-		worst = fmax(worst, dist(w, q[k], x0, x1));
+		worse |= beyond_tol(w, q[k], x0, x1);
 	}
 	far = 0;
 	if (o->box != NULL) {
@@ -242,7 +296,7 @@ piece(const struct walk *w, double t0, const double *x0, double t1,
 			beyond(w, q[k], side);
 		far = any_side(w, side);
 	}
-	if (depth < w->mindepth || (depth < w->maxdepth && !far && worst > o->tol)) {
+	if (depth < w->mindepth || (depth < w->maxdepth && !far && worse)) {
 		tm = o->probe == SAMPLE_MID ? tq[0] : t0 + (t1 - t0) / 2;
 		if ((rc = piece(w, t0, x0, tm, q[mid], depth + 1)) != 0)
 			return rc;

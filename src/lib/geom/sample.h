@@ -65,6 +65,13 @@ int extent_bounded(const double *P, size_t n);
 double seg_dist2(const double x[2], const double a[2], const double b[2]);
 double seg_dist3(const double x[3], const double a[3], const double b[3]);
 
+/*
+ * seg_dist2(x, a, b) > tol, the same answer for every input (nan, inf
+ * and tiny tolerances too), decided from squares where they are far
+ * enough apart and by hypot only near the tolerance.  O(1).
+ */
+int seg_beyond2(const double x[2], const double a[2], const double b[2], double tol);
+
 /* The number of non-empty spans [U_i, U_i+1), p <= i < n.  O(n). */
 int sample_nspans(const double *U, int n, int p);
 
