@@ -239,10 +239,55 @@ test_tolerance(void)
 	}
 }
 
+/*
+ * The grid's spans, searched once: mesh_point and mesh_eval's points and
+ * derivatives equal surface_point and surface_derivs at the grid's
+ * parameters, bit for bit, uniform and adaptive grids on random nets
+ * with multiple and unclamped knots.
+ */
+static void
+test_spans(void)
+{
+	static const double U[] = { 0, 0, 0, 0, 0.5, 0.5, 1, 2, 2, 3, 3, 3, 3 };
+	static const double V[] = { -1, -0.5, 0, 0.25, 1, 1.5, 2, 4, 5 };
+	double P[4 * 9 * 6], x[3], y[3], n[3], t[2], D[9], D2[9];
+	struct dm_surface s;
+	struct mesh_grid g;
+	struct dm_err e;
+	long i, j, bad = 0, pts = 0;
+	int trial;
+
+	for (trial = 0; trial < 4; trial++) {
+		random_points(P, 9 * 6, trial % 2, 5);
+		make_surface(&s, 9, 6, 3, 2, U, V, P, trial % 2);
+		if (mesh_grid(&g, &s, 37, 23, trial < 2 ? 0 : 0.01, &e) < 0) {
+			ok(0, "mesh_grid: %s", e.msg);
+			surface_free(&s);
+			continue;
+		}
+		for (i = 0; i < g.nu; i++)
+			for (j = 0; j < g.nv; j++, pts++) {
+				mesh_point(&g, i, j, x);
+				surface_point(&s, g.tu[i], g.tv[j], y);
+				bad += memcmp(x, y, sizeof x) != 0;
+				mesh_eval(&g, i, j, x, n, t);
+				surface_derivs(&s, g.tu[i], g.tv[j], 1, D);
+				bad += memcmp(x, D, sizeof x) != 0;
+				surface_derivs_in_spans(&s, g.su[i], g.sv[j], g.tu[i], g.tv[j], 1, D2);
+				bad += memcmp(D2, D, sizeof D) != 0;
+			}
+		mesh_free(&g);
+		surface_free(&s);
+	}
+	ok(bad == 0, "mesh_point and mesh_eval in the grid's spans = surface_point and "
+	    "surface_derivs, bit for bit (%ld grid points, uniform and adaptive)", pts);
+}
+
 int
 main(void)
 {
 	test_merges();
 	test_tolerance();
+	test_spans();
 	return tap_done("test_mesh");
 }

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "basis.h"
 #include "mem.h"
 #include "mesh.h"
 #include "num.h"
@@ -358,6 +359,32 @@ dropped(const struct mesh_grid *g)
 	return lost;
 }
 
+/* Each grid parameter's span, with the hint: the parameters increase. */
+static int
+grid_spans(struct mesh_grid *g, const struct dm_surface *s, struct dm_err *e)
+{
+	long i;
+	int hint = -1;
+
+	g->su = mem_alloc((size_t)g->nu, sizeof(int));
+	g->sv = mem_alloc((size_t)g->nv, sizeof(int));
+	if (g->su == NULL || g->sv == NULL)
+		return dm_errc(e, DM_ENOMEM, NULL, 0, "out of memory for the parameters of a mesh");
+	/* clamped as surface.c clamps before its search */
+	for (i = 0; i < g->nu; i++) {
+		double u = g->tu[i] < s->U[s->p] ? s->U[s->p] : g->tu[i] > s->U[s->nu] ?
+		    s->U[s->nu] : g->tu[i];
+		g->su[i] = find_span_hint(s->nu, s->p, u, s->U, &hint);
+	}
+	hint = -1;
+	for (i = 0; i < g->nv; i++) {
+		double v = g->tv[i] < s->V[s->q] ? s->V[s->q] : g->tv[i] > s->V[s->nv] ?
+		    s->V[s->nv] : g->tv[i];
+		g->sv[i] = find_span_hint(s->nv, s->q, v, s->V, &hint);
+	}
+	return 0;
+}
+
 static int
 set_params(struct mesh_grid *g, const struct dm_surface *s, long nu, long nv,
     double tol, struct dm_err *e)
@@ -384,7 +411,7 @@ set_params(struct mesh_grid *g, const struct dm_surface *s, long nu, long nv,
 		return dm_errc(e, DM_ELIMIT, NULL, 0,
 		    "a grid of %ld x %ld points exceeds %ld: ask for fewer (-n, a larger -e)",
 		    g->nu, g->nv, MESH_MAXGRID);
-	return 0;
+	return grid_spans(g, s, e);
 }
 
 int
@@ -425,6 +452,8 @@ mesh_free(struct mesh_grid *g)
 {
 	free(g->tu);
 	free(g->tv);
+	free(g->su);
+	free(g->sv);
 	free(g->first);
 	free(g->from);
 	free(g->root);
@@ -567,7 +596,7 @@ normal(const struct mesh_grid *g, long i, long j, const double *D, double n[3])
 void
 mesh_point(const struct mesh_grid *g, long i, long j, double x[3])
 {
-	surface_point(g->s, g->tu[i], g->tv[j], x);
+	surface_point_in_spans(g->s, g->su[i], g->sv[j], g->tu[i], g->tv[j], x);
 }
 
 void
@@ -578,7 +607,7 @@ mesh_eval(const struct mesh_grid *g, long i, long j, double x[3], double n[3],
 	double D[9], u0 = surface_umin(s), u1 = surface_umax(s);
 	double v0 = surface_vmin(s), v1 = surface_vmax(s);
 
-	surface_derivs(s, g->tu[i], g->tv[j], 1, D);
+	surface_derivs_in_spans(s, g->su[i], g->sv[j], g->tu[i], g->tv[j], 1, D);
 	memcpy(x, D, 3 * sizeof(double));
 	normal(g, i, j, D, n);
 	/* in halves: the domain's width may overflow */

@@ -40,6 +40,7 @@ struct mesh_grid {
 	const struct dm_surface *s;	/* borrowed */
 	long nu, nv;		/* grid points per direction, >= 2 */
 	double *tu, *tv;	/* their parameters, increasing */
+	int *su, *sv;		/* their spans (find_span), searched once */
 	int closed_u;		/* row nu - 1 is row 0 */
 	int closed_v;		/* column nv - 1 is column 0 */
 	int pole[4];		/* by enum mesh_side: the side is one point */

@@ -106,6 +106,15 @@ surface_point_at(const struct dm_surface *s, double u, double v, int hint[2],
 	    find_span_hint(s->nv, s->q, v, s->V, &hint[1]), u, v, out);
 }
 
+void
+surface_point_in_spans(const struct dm_surface *s, int su, int sv, double u,
+    double v, double out[3])
+{
+	u = clamp(u, s->U[s->p], s->U[s->nu]);
+	v = clamp(v, s->V[s->q], s->V[s->nv]);
+	point_in_spans(s, su, sv, u, v, out);
+}
+
 #define IDX(k, l) (((k) + (l)) * ((k) + (l) + 1) / 2 + (l))
 
 static void derivs_in_spans(const struct dm_surface *s, int su, int sv,
@@ -128,6 +137,15 @@ surface_derivs_at(const struct dm_surface *s, double u, double v, int d,
 	v = clamp(v, s->V[s->q], s->V[s->nv]);
 	derivs_in_spans(s, find_span_hint(s->nu, s->p, u, s->U, &hint[0]),
 	    find_span_hint(s->nv, s->q, v, s->V, &hint[1]), u, v, d, out);
+}
+
+void
+surface_derivs_in_spans(const struct dm_surface *s, int su, int sv, double u,
+    double v, int d, double *out)
+{
+	u = clamp(u, s->U[s->p], s->U[s->nu]);
+	v = clamp(v, s->V[s->q], s->V[s->nv]);
+	derivs_in_spans(s, su, sv, u, v, d, out);
 }
 
 /* A3.6 and A4.4 in the spans su, sv. */

@@ -50,6 +50,16 @@ void surface_derivs_at(const struct dm_surface *s, double u, double v, int d,
     int hint[2], double *out);
 
 /*
+ * surface_point and surface_derivs where the spans are known: su and sv
+ * must be find_span's for u and v clamped to the domain (a grid's
+ * parameters, each searched once).  The same values, with no search.
+ */
+void surface_point_in_spans(const struct dm_surface *s, int su, int sv, double u,
+    double v, double out[3]);
+void surface_derivs_in_spans(const struct dm_surface *s, int su, int sv, double u,
+    double v, int d, double *out);
+
+/*
  * Whether surface_point (d = 0) and surface_derivs up to total order d
  * are proven finite at every (u, v): as curve_bounded (curve.h).
  * O(nu nv + d^4).

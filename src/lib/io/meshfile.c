@@ -71,6 +71,7 @@ curve_walk(const struct dm_curve *c, const struct meshfile_opts *opt,
 	struct sample_opts so = { 3, NULL, opt->tol, 0, 0, MESH_MAXREFINE, SAMPLE_QUARTERS, 0, 0, NULL };
 	double x[3];
 	long i;
+	int hint = -1;
 
 	if (opt->tol > 0) {
 		if (opt->tol < 1e-10 * extent_size(c->P, (size_t)c->n))
@@ -81,7 +82,7 @@ curve_walk(const struct dm_curve *c, const struct meshfile_opts *opt,
 		sample_walk(&f, &so, poly_cb, pl);
 	} else {
 		for (i = 0; i < opt->nu && !pl->bad; i++) {
-			curve_point(c, mesh_lerp(curve_tmin(c), curve_tmax(c), i, opt->nu), x);
+			curve_point_at(c, mesh_lerp(curve_tmin(c), curve_tmax(c), i, opt->nu), &hint, x);
 			poly_cb(pl, 0, x);
 		}
 	}
