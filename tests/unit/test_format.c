@@ -837,6 +837,89 @@ test_params(void)
 	unlink(path);
 }
 
+/*
+ * Blocks large enough for the reader's one-step reservation (from 2^14
+ * control points): a curve of minimal records ("cp 1 2 3", the bound
+ * the reservation assumes), a surface with a size record, one with knot
+ * vectors only, a small curve between them, a rational curve in CRLF
+ * lines; read from a regular file (the reservation from its size) and
+ * from a stream of unknown size (doubling), both the values written.
+ */
+static void
+test_large_blocks(void)
+{
+	static const int ncp[] = { 40000, 30000, 20000, 5, 25000 };
+	char path[64];
+	FILE *f;
+	struct dm_doc a, b;
+	struct dm_err e;
+	char *text;
+	size_t len;
+	int k, i, good = 1, rd = 0;
+
+	snprintf(path, sizeof path, "%s/big.dm", tmpdir);
+	if ((f = fopen(path, "w")) == NULL) {
+		ok(0, "large blocks: cannot write %s", path);
+		return;
+	}
+	for (k = 0; k < 5; k++) {
+		if (k == 1)
+			fprintf(f, "surface\ndegree 3 2\nsize 200 150\n");
+		else if (k == 2) {
+			fprintf(f, "surface s2\ndegree 1 1\nuknots");
+			for (i = 0; i <= 201; i++)
+				fprintf(f, " %d", i < 1 ? 0 : i > 200 ? 200 : i);
+			fprintf(f, "\nvknots");
+			for (i = 0; i <= 101; i++)
+				fprintf(f, " %d", i < 1 ? 0 : i > 100 ? 100 : i);
+			fprintf(f, "\n");
+		} else
+			fprintf(f, "curve c%d\ndegree 3\n", k);
+		for (i = 0; i < ncp[k]; i++) {
+			if (k == 0)
+				fprintf(f, "cp %d %d %d\n", i % 10, i / 10 % 10, i / 100 % 10);
+			else if (k == 4)
+				fprintf(f, "cp %d.5 -%d 0.25 %d\r\n", i, i, 1 + i % 3);
+			else
+				fprintf(f, "cp %d %d.125 %d\n", i, i % 77, k);
+		}
+		fprintf(f, "end\n");
+	}
+	if (fclose(f) != 0 || (text = slurp(path, &len)) == NULL) {
+		ok(0, "large blocks: cannot write %s", path);
+		return;
+	}
+	if (dm_read_path(path, &a, &e) == 0) {
+		rd++;
+		if (doc_of_text(text, &b, NULL) == 0) {
+			rd++;
+			good = a.nobj == 5 && same_doc(&a, &b);
+			for (k = 0; good && k < 5; k++) {
+				const double *P = a.obj[k].kind == DM_OBJ_CURVE ? a.obj[k].curve.P :
+				    a.obj[k].surface.P;
+				for (i = 0; i < ncp[k]; i++) {
+					const double *q = P + 4 * i;
+					if (k == 0)
+						good &= q[0] == i % 10 && q[1] == i / 10 % 10 &&
+						    q[2] == i / 100 % 10 && q[3] == 1;
+					else if (k == 4)
+						good &= q[0] == i + 0.5 && q[1] == -i && q[2] == 0.25 &&
+						    q[3] == 1 + i % 3;
+					else
+						good &= q[0] == i && q[1] == i % 77 + 0.125 && q[2] == k &&
+						    q[3] == 1;
+				}
+			}
+			dm_doc_free(&b);
+		}
+		dm_doc_free(&a);
+	} else
+		diag("%s:%ld: %s", e.file ? e.file : "?", e.line, e.msg);
+	ok(rd == 2 && good, "large blocks: every control point, from a file and from a stream");
+	free(text);
+	remove(path);
+}
+
 int
 main(void)
 {
@@ -852,6 +935,7 @@ main(void)
 	test_params();
 	test_numbers();
 	test_round_trip();
+	test_large_blocks();
 	rmdir(tmpdir);
 	return tap_done("test_format");
 }

@@ -338,6 +338,40 @@ test_quote(void)
 	    "quote: a 10-byte buffer gets a prefix and \"...\", NUL within it (got \"%.10s\")", small);
 }
 
+/* lines_left: what is not yet returned of a regular file, 0 for a stream. */
+static void
+test_left(void)
+{
+	static const char text[] = "a b\nc\n\nd e f\n";
+	struct lines l;
+	struct dm_err e;
+	FILE *f = tmpfile();
+	size_t left[4];
+	int k = 0, r;
+
+	if (f == NULL || fputs(text, f) < 0 || fflush(f) != 0 || fseek(f, 0, SEEK_SET) != 0 ||
+	    lines_open(&l, f, "t.dm", &e) < 0) {
+		ok(0, "lines_left: no temporary file");
+		return;
+	}
+	left[k++] = lines_left(&l);
+	while ((r = lines_next(&l, &e)) > 0 && k < 4)
+		left[k++] = lines_left(&l);
+	ok(k == 4 && left[0] == 13 && left[1] == 9 && left[2] == 7 && left[3] == 0,
+	    "lines_left: 13, 9, 7, 0 bytes of a file left before and after each line (%zu %zu %zu %zu)",
+	    left[0], left[1], left[2], left[3]);
+	lines_close(&l);
+	fclose(f);
+	f = fmemopen((void *)text, sizeof text - 1, "r");
+	if (f == NULL || lines_open(&l, f, "t.dm", &e) < 0) {
+		ok(0, "lines_left: no stream");
+		return;
+	}
+	ok(lines_left(&l) == 0, "lines_left: a stream of unknown size gives 0");
+	lines_close(&l);
+	fclose(f);
+}
+
 int
 main(void)
 {
@@ -349,5 +383,6 @@ main(void)
 	test_most_tokens();
 	test_read_error();
 	test_quote();
+	test_left();
 	return tap_done("test_lines");
 }

@@ -222,6 +222,40 @@ read_size(struct parser *ps)
 	return 0;
 }
 
+/*
+ * A block's control points grow by doubling until CP_RESERVE doubles,
+ * then in one step to room for every cp record the block can still hold:
+ * the size record's nu nv, else what the rest of a regular file could
+ * hold (a record is at least 9 bytes, "cp 0 0 0" and its LF).  A large
+ * net is then not copied into fresh pages at every doubling (on a
+ * virtual machine the first touch of a page costs more than the copy);
+ * only the pages written are touched, and take_cp gives the rest back.
+ * Where the size is unknown (a pipe) the doubling goes on; a reservation
+ * refused is no error, the doubling goes on too.
+ */
+#define CP_RESERVE	(1 << 16)
+
+static void
+reserve_cp(struct parser *ps)
+{
+	struct mem_dvec *d = &ps->cp;
+	size_t want, left = lines_left(&ps->in), most = 4 * (size_t)DM_MAXCP;
+	double *v;
+
+	if (ps->block == SURFACE && ps->nu >= 0)
+		want = 4 * (size_t)ps->nu * (size_t)ps->nv;
+	else if (left > 0)
+		want = d->n + 4 * (left / 9 + 1);
+	else
+		return;
+	if (want > most)
+		want = most;
+	if (want <= 2 * d->cap || (v = mem_grow(d->v, d->n, want, sizeof *v)) == NULL)
+		return;
+	d->v = v;
+	d->cap = want;
+}
+
 static int
 read_cp(struct parser *ps)
 {
@@ -250,6 +284,8 @@ read_cp(struct parser *ps)
 	if (have >= (size_t)DM_MAXCP)
 		return dm_errc(ps->e, DM_ELIMIT, FILE_LINE(ps),
 		    "more than %ld control points", (long)DM_MAXCP);
+	if (ps->cp.n == ps->cp.cap && ps->cp.cap >= CP_RESERVE)
+		reserve_cp(ps);
 	if (mem_dvec_append(&ps->cp, x, 4, 4 * (size_t)DM_MAXCP) < 0)
 		return nomem(ps);
 	return 0;
@@ -276,8 +312,12 @@ new_object(struct parser *ps)
 static double *
 take_cp(struct parser *ps, double *allocated)
 {
-	double *v = ps->cp.v;
+	double *v = ps->cp.v, *w;
 
+	/* a reservation's unwritten tail given back: shrinking moves nothing */
+	if (ps->cp.cap > ps->cp.n + CP_RESERVE && ps->cp.n > 0 &&
+	    (w = realloc(v, ps->cp.n * sizeof *v)) != NULL)
+		v = w;
 	free(allocated);
 	memset(&ps->cp, 0, sizeof ps->cp);
 	return v;

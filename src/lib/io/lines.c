@@ -6,6 +6,7 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "lines.h"
 
@@ -167,6 +168,18 @@ lines_next(struct lines *l, struct dm_err *e)
 			l->blank++;
 	} while (l->ntok == 0);
 	return 1;
+}
+
+size_t
+lines_left(const struct lines *l)
+{
+	struct stat st;
+	off_t at;
+
+	if (l->f == NULL || fstat(fileno(l->f), &st) < 0 || !S_ISREG(st.st_mode) ||
+	    (at = ftello(l->f)) < 0 || st.st_size < at)
+		return 0;
+	return (size_t)(st.st_size - at) + (l->end - l->start);
 }
 
 const char *

@@ -52,6 +52,13 @@ void lines_close(struct lines *l);
  */
 int lines_next(struct lines *l, struct dm_err *e);
 
+/*
+ * The bytes of a regular file not yet returned as lines (the rest of the
+ * file and what is buffered), an upper bound however the file is read
+ * on; 0 when that is not known (a pipe, a terminal).  O(1) system calls.
+ */
+size_t lines_left(const struct lines *l);
+
 /* Copy s for a diagnostic: at most 40 bytes, non-printable bytes as '?'. */
 const char *lines_quote(const char *s, char *buf, size_t size);
 
