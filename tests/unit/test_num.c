@@ -39,6 +39,7 @@
 #define num_format_real num_format_real_portable
 #define num_parse_uint num_parse_uint_portable
 #define num_format_long num_format_long_portable
+#define num_format_len num_format_len_portable
 #define NUM_PORTABLE 1
 #include "num.c"
 #undef num_format
@@ -47,6 +48,7 @@
 #undef num_format_real
 #undef num_parse_uint
 #undef num_format_long
+#undef num_format_len
 
 /* splitmix64: raw 64-bit patterns, the same on every machine. */
 static uint64_t t_state = 0x243f6a8885a308d3ULL;
@@ -769,6 +771,43 @@ real_layout(void)
 	ok(all, "%zu reals with their point", sizeof cases / sizeof cases[0]);
 }
 
+/*
+ * num_format_len against the text: its length and whether it has a point,
+ * at random bits (every exponent, subnormals, inf, nan), at integers and
+ * powers of ten and their neighbours (the layouts' edges), of either sign.
+ */
+static void
+format_len(long n)
+{
+	char buf[NUM_MAXLEN + 2];
+	long i, bad = 0;
+	int k, len, point;
+
+	for (i = 0; i < n; i++) {
+		double x;
+		if (i % 4 == 0)
+			x = t_double(t_next());
+		else if (i % 4 == 1)
+			x = (double)(long long)(t_next() >> (t_next() % 64));
+		else {
+			x = pow(10, (double)(i / 4 % 700) - 350);
+			k = (int)(t_next() % 5);
+			while (k-- > 0)
+				x = nextafter(x, i % 8 < 4 ? 0 : INFINITY);
+		}
+		if (i % 3 == 0)
+			x = -x;
+		if (i < 8)
+			x = (double[]){ 0.0, -0.0, INFINITY, -INFINITY, NAN, -NAN, DBL_MAX, 5e-324 }[i];
+		len = num_format_len(x, &point);
+		if (len != num_format(buf, x) || point != (strchr(buf, '.') != NULL)) {
+			if (!bad++)
+				diag("%a: \"%s\", num_format_len %d, point %d", x, buf, len, point);
+		}
+	}
+	ok(bad == 0, "num_format_len: the length and the point of num_format's text, %ld numbers", n);
+}
+
 int
 main(void)
 {
@@ -776,6 +815,7 @@ main(void)
 
 	layout();
 	real_layout();
+	format_len(N);
 	syntax();
 	uints();
 	hard_cases();

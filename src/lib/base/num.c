@@ -276,11 +276,68 @@ ndigits(uint64_t f)
 	return n + (n < 20 && f >= pow10[n]);
 }
 
+/*
+ * The shortest digits of x != 0, finite, of bits: f (no trailing zero),
+ * their number *n and the decimal exponent *E of the first.
+ */
+static uint64_t
+digits_of(uint64_t bits, int *n, int *E)
+{
+	uint64_t c = bits & MANT_MASK, f;
+	int bq = (int)(bits >> MANT_BITS) & EXP_INF, q, e10;
+
+	if (bq != 0) {
+		c |= C_MIN;
+		q = bq - 1075;
+	} else
+		q = Q_MIN;
+	if (q < 0 && q > -MANT_BITS - 1 && (c & ((UINT64_C(1) << -q) - 1)) == 0) {
+		/* an integer below 2^53: its own digits are the shortest */
+		f = c >> -q;
+		e10 = 0;
+	} else
+		f = shortest(q, c, &e10);
+	while (f % 10 == 0) {
+		f /= 10;
+		e10++;
+	}
+	*n = ndigits(f);
+	*E = e10 + *n - 1;
+	return f;
+}
+
+int
+num_format_len(double x, int *point)
+{
+	uint64_t bits;
+	int bq, n, E, neg;
+
+	memcpy(&bits, &x, sizeof bits);
+	neg = (int)(bits >> 63);
+	bq = (int)(bits >> MANT_BITS) & EXP_INF;
+	*point = 0;
+	if (bq == EXP_INF)
+		return (bits & MANT_MASK) ? 3 : neg + 3;
+	if ((bits << 1) == 0)
+		return neg + 1;
+	digits_of(bits, &n, &E);
+	if (E >= -5 && E < 0) {
+		*point = 1;
+		return neg + 1 - E + n;
+	}
+	if (E >= 0 && E < 17) {
+		*point = n > E + 1;
+		return neg + (n <= E + 1 ? E + 1 : n + 1);
+	}
+	*point = n > 1;
+	return neg + n + (n > 1) + 2 + ((E < 0 ? -E : E) >= 100 ? 3 : 2);
+}
+
 int
 num_format(char *buf, double x)
 {
 	uint64_t bits, c, f;
-	int bq, q, e10, n, E, i;
+	int bq, n, E, i;
 	char *p = buf;
 
 	memcpy(&bits, &x, sizeof bits);
@@ -300,23 +357,7 @@ num_format(char *buf, double x)
 		*p = '\0';
 		return (int)(p - buf);
 	}
-	if (bq != 0) {
-		c |= C_MIN;
-		q = bq - 1075;
-	} else
-		q = Q_MIN;
-	if (q < 0 && q > -MANT_BITS - 1 && (c & ((UINT64_C(1) << -q) - 1)) == 0) {
-		/* an integer below 2^53: its own digits are the shortest */
-		f = c >> -q;
-		e10 = 0;
-	} else
-		f = shortest(q, c, &e10);
-	while (f % 10 == 0) {
-		f /= 10;
-		e10++;
-	}
-	n = ndigits(f);
-	E = e10 + n - 1;	/* decimal exponent of the first digit */
+	f = digits_of(bits, &n, &E);
 
 	if (E >= -5 && E < 0) {
 		/* 0.000ddd */

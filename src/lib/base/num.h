@@ -48,6 +48,14 @@ struct num_buf num_text(double x);
 int num_format_real(char *buf, double x);
 
 /*
+ * The length of num_format's text of x, without writing it, and in
+ * *point whether that text has a decimal point (num_format_real's is one
+ * longer when it has none): for a writer that lays its lines out before
+ * it writes them.  O(1), the cost of finding the digits.
+ */
+int num_format_len(double x, int *point);
+
+/*
  * v in decimal as printf's "%ld" writes it, NUL-terminated, without
  * printf (whose format parsing costs more than the digits): buf has room
  * for NUM_MAXLONG bytes; returns the length.  O(digits).

@@ -141,13 +141,23 @@ put_string(struct sect *s, const char *str, int delim)
 	put(s, head, 1);
 }
 
-/* x as an IGES real: num_format's digits, a point, 'E' for 'e'. */
+/*
+ * x as an IGES real: num_format's digits, a point, 'E' for 'e'.  The
+ * counting pass needs only its length (num_format_len: the digits found,
+ * not written), every number being formatted again when written.
+ */
 static void
 put_num(struct sect *s, double x, int delim)
 {
 	char t[NUM_MAXLEN + 4];
-	int n = num_format_real(t, x);
+	int n, point;
 
+	if (s->o == NULL) {
+		n = num_format_len(x, &point);
+		put(s, NULL, (size_t)n + !point + 1);
+		return;
+	}
+	n = num_format_real(t, x);
 	t[n++] = (char)delim;
 	put(s, t, (size_t)n);
 }
