@@ -185,26 +185,32 @@ proj_row(struct dm_out *o, const double *t, int dim, const double pt[3], double 
 /*
  * -n N points of a curve, evaluated a block at a time (curve_points_at:
  * the same numbers as curve_row's, with the divisions of consecutive
- * points overlapping), then written.
+ * points overlapping; at -d K a point's derivatives after another's),
+ * then written.
  */
 static void
 curve_grid(struct dm_out *o, const struct dm_curve *c, const struct params *pa)
 {
-	double t[GRID_BLOCK], D[3 * GRID_BLOCK], a = curve_tmin(c), b = curve_tmax(c);
+	static double D[3 * (DM_MAXDEG + 1) * GRID_BLOCK];	/* 150 KiB: off the stack */
+	double t[GRID_BLOCK], a = curve_tmin(c), b = curve_tmax(c);
 	long i0;
-	int i, m, hint = -1;
+	int i, m, w = 3 * (pa->d + 1), hint = -1;
 
 	for (i0 = 0; i0 < pa->n; i0 += m) {
 		m = pa->n - i0 < GRID_BLOCK ? (int)(pa->n - i0) : GRID_BLOCK;
 		for (i = 0; i < m; i++)
 			t[i] = lerp_param(a, b, i0 + i, pa->n);
-		curve_points_at(c, t, m, &hint, D);
+		if (pa->d == 0)
+			curve_points_at(c, t, m, &hint, D);
+		else
+			for (i = 0; i < m; i++)
+				curve_derivs_at(c, t[i], pa->d, &hint, D + w * i);
 		for (i = 0; i < m; i++) {
 			if (pa->u) {
 				out_num(o, t[i]);
 				out_char(o, ' ');
 			}
-			out_nums(o, D + 3 * i, 3);
+			out_nums(o, D + w * i, w);
 			out_char(o, '\n');
 		}
 	}
@@ -231,12 +237,7 @@ eval_curve(struct dm_out *o, const struct dm_curve *c, const struct params *pa)
 			curve_row(o, c, pa->fv[1][i], &hint, pa);
 		return;
 	}
-	if (pa->d == 0) {
-		curve_grid(o, c, pa);
-		return;
-	}
-	for (i = 0; i < pa->n; i++)
-		curve_row(o, c, lerp_param(curve_tmin(c), curve_tmax(c), i, pa->n), &hint, pa);
+	curve_grid(o, c, pa);
 }
 
 static void

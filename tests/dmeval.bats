@@ -134,6 +134,23 @@ bad_curve() {
 	[ "${lines[3]}" = "0.75 1.5 0.75 0" ]
 }
 
+@test "dmeval -n evaluates in blocks: the same bytes as the same parameters one at a time (-f)" {
+	awk 'BEGIN { print "curve"; print "degree 3"
+		printf "knots 0 0 0 0 0.5 1 1 1.25 2"; for (i = 1; i <= 12; i++) printf " %d", 2 + i
+		print " 15 15 15"
+		for (i = 0; i < 20; i++) printf "cp %.17g %.17g %.17g %.17g\n", i, sin(i), cos(3 * i), 1 + 0.5 * sin(i * i)
+		print "end" }' > "$T/nurbs.dm"
+	for f in "$T/nurbs.dm" "$T/circle.dm"; do
+		for d in 0 1 2; do
+			"$BIN/dmeval" -u -d $d -n 1000 "$f" > "$T/block"
+			awk '{ print $1 }' "$T/block" > "$T/params"
+			"$BIN/dmeval" -u -d $d -f "$T/params" "$f" > "$T/one"
+			[ "$(wc -l < "$T/block")" -eq 1000 ]
+			cmp "$T/block" "$T/one"
+		done
+	done
+}
+
 @test "dmeval -p 2,0,0: the closest point of the unit circle is (1, 0, 0), distance 1" {
 	run --separate-stderr "$BIN/dmeval" -p 2,0,0 "$T/circle.dm"
 	[ "$status" -eq 0 ]
