@@ -4,7 +4,7 @@
  * basis_funs at p = 3; curve_point, curve_point_at and curve_points_at,
  * a block of points, on top) give the same doubles, bit for bit, as the
  * general loops they stand for, copied here as they were (A2.2 and
- * A4.1, the span by a binary search): random curves of degrees 1 to 5,
+ * A4.1, the span by a binary search; binomial's product loop): random curves of degrees 1 to 5,
  * rational or not, with multiple knots, at parameters in order, out of
  * order, at the knots and beside them, and outside the domain.
  */
@@ -161,5 +161,15 @@ main(void)
 	    "%d curves of degrees 1-5, %d parameters each", ntrial, NT);
 	ok(bad3 == 0, "the cubic's points written out = the loops'");
 	ok(badf == 0, "basis_funs, and basis_funs3 at p = 3, = A2.2's loop, bit for bit");
+	/* binomial's table against the loop it replaced, and past its end */
+	badf = 0;
+	for (n = 0; n <= DM_MAXDEG + 6; n++)
+		for (p = 0; p <= n; p++) {
+			double b = 1;
+			for (i = 1; i <= p; i++)
+				b = b * (n - p + i) / i;
+			badf += binomial(n, p) != b;
+		}
+	ok(badf == 0, "binomial(n, k) = the product loop, n to DM_MAXDEG + 6");
 	return tap_done("test_block");
 }

@@ -24,7 +24,8 @@ void knots_clamped_uniform(int n, int p, double *U);
 
 /*
  * The binomial coefficient n over k, exact in a double for n <= DM_MAXDEG
- * (the rational derivative formulas, eqs. 4.8 and 4.20, need it).
+ * (the rational derivative formulas, eqs. 4.8 and 4.20, need it): a table
+ * look-up there, O(1); O(k) beyond.
  */
 double binomial(int n, int k);
 
