@@ -14,11 +14,13 @@ best() {
 	echo "$b"
 }
 # cpu CMD...: the CPU seconds (user + system) of one run of CMD, output to
-# /dev/null; on a shared machine steadier than wall time.
+# /dev/null; on a shared machine steadier than wall time.  To the
+# microsecond (tests/bench/cputime.c, built at the first call), where
+# time(1)'s hundredths are a tenth of a 0.1 s run.
 cpu() {
-	/usr/bin/time -f "%U %S" -o "${tmp:-/tmp}/.cpu.$$" "$@" > /dev/null
-	awk '{ printf "%.3f\n", $1 + $2 }' "${tmp:-/tmp}/.cpu.$$"
-	rm -f "${tmp:-/tmp}/.cpu.$$"
+	[ -x "${tmp:-/tmp}/.cputime.$$" ] ||
+	    cc -O2 -o "${tmp:-/tmp}/.cputime.$$" tests/bench/cputime.c
+	"${tmp:-/tmp}/.cputime.$$" "$@"
 }
 # median: the median of the numbers on standard input, one a line.
 median() { sort -n | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }

@@ -2,7 +2,8 @@
  * test_block.c - the evaluations made faster by doing the same operations
  * in a cheaper frame (the cubic's A2.2 written out, basis_funs3 and
  * basis_funs at p = 3; curve_point, curve_point_at and curve_points_at,
- * a block of points, on top) give the same doubles, bit for bit, as the
+ * a block of points, on top; A2.3 unrolled for degrees 2 and 3, A3.2 and
+ * A4.2 for the cubic) give the same doubles, bit for bit, as the
  * general loops they stand for, copied here as they were (A2.2 and
  * A4.1, the span by a binary search; binomial's product loop): random curves of degrees 1 to 5,
  * rational or not, with multiple knots, at parameters in order, out of
@@ -37,6 +38,113 @@ ref_funs(int s, double u, int p, const double *U, double *N)
 			saved = left[j - r] * temp;
 		}
 		N[j] = saved;
+	}
+}
+
+/* A2.3's loops, as basis.c has them for every degree and order. */
+static void
+ref_ders(int s, double u, int p, int nd, const double *U, double *ders)
+{
+	double ndu[DM_MAXDEG + 1][DM_MAXDEG + 1], a[2][DM_MAXDEG + 1];
+	double left[DM_MAXDEG + 1], right[DM_MAXDEG + 1], saved, temp, d;
+	int j, r, k, s1, s2, rk, pk, j1, j2, kmax = nd < p ? nd : p;
+
+	/* ndu: the basis functions (upper triangle) and knot differences. */
+	ndu[0][0] = 1.0;
+	for (j = 1; j <= p; j++) {
+		left[j] = u - U[s + 1 - j];
+		right[j] = U[s + j] - u;
+		saved = 0.0;
+		for (r = 0; r < j; r++) {
+			ndu[j][r] = right[r + 1] + left[j - r];
+			temp = ndu[r][j - 1] / ndu[j][r];
+			ndu[r][j] = saved + right[r + 1] * temp;
+			saved = left[j - r] * temp;
+		}
+		ndu[j][j] = saved;
+	}
+	for (j = 0; j <= p; j++)
+		ders[j] = ndu[j][p];
+	for (r = 0; r <= p; r++) {
+		s1 = 0;
+		s2 = 1;
+		a[0][0] = 1.0;
+		for (k = 1; k <= kmax; k++) {
+			d = 0.0;
+			rk = r - k;
+			pk = p - k;
+			if (r >= k) {
+				a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
+				d = a[s2][0] * ndu[rk][pk];
+			}
+			j1 = rk >= -1 ? 1 : -rk;
+			j2 = r - 1 <= pk ? k - 1 : p - r;
+			for (j = j1; j <= j2; j++) {
+				a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
+				d += a[s2][j] * ndu[rk + j][pk];
+			}
+			if (r <= pk) {
+				a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
+				d += a[s2][k] * ndu[r][pk];
+			}
+			ders[k * (p + 1) + r] = d;
+			j = s1;
+			s1 = s2;
+			s2 = j;
+		}
+	}
+	/* Multiply by p!/(p-k)! (eq. 2.10), kept in a double: 24! overflows int. */
+	d = p;
+	for (k = 1; k <= kmax; k++) {
+		for (j = 0; j <= p; j++)
+			ders[k * (p + 1) + j] *= d;
+		d *= p - k;
+	}
+	for (k = kmax + 1; k <= nd; k++)
+		for (j = 0; j <= p; j++)
+			ders[k * (p + 1) + j] = 0.0;
+}
+
+/* A3.2 and A4.2's loops on ref_ders, as curve.c has them for every degree. */
+static void
+ref_derivs(const struct dm_curve *c, int p, int s, double t, int d, double *out)
+{
+	double ders[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)];
+	double A[(DM_MAXDEG + 1) * 4];	/* homogeneous derivatives (A4.2's Aders, wders) */
+	const double *P;
+	int j, k, i;
+
+	ref_ders(s, t, p, d, c->U, ders);
+	/* A3.2: C^(k)(t) = sum_j N^(k)_{s-p+j}(t) P_{s-p+j}, in 4D when rational */
+	for (k = 0; k <= d; k++) {
+		double *a = A + 4 * k;
+		a[0] = a[1] = a[2] = a[3] = 0;
+		P = c->P + 4 * (s - p);
+		for (j = 0; j <= p; j++, P += 4) {
+			double nw = ders[k * (p + 1) + j] * P[3];
+			a[0] += nw * P[0];
+			a[1] += nw * P[1];
+			a[2] += nw * P[2];
+			a[3] += nw;
+		}
+	}
+	if (!c->rational) {
+		for (k = 0; k <= d; k++)
+			memcpy(out + 3 * k, A + 4 * k, 3 * sizeof(double));
+		return;
+	}
+	/* A4.2 (eq. 4.8): C^(k) = (A^(k) - sum_{i=1..k} binom(k,i) w^(i) C^(k-i)) / w */
+	for (k = 0; k <= d; k++) {
+		double v[3];
+		for (j = 0; j < 3; j++)
+			v[j] = A[4 * k + j];
+		for (i = 1; i <= k; i++) {
+			double bw = binomial(k, i) * A[4 * i + 3];
+			for (j = 0; j < 3; j++)
+				v[j] -= bw * out[3 * (k - i) + j];
+		}
+		for (j = 0; j < 3; j++)
+			out[3 * k + j] = v[j] / A[3];
 	}
 }
 
@@ -108,8 +216,9 @@ main(void)
 {
 	double U[MAXN + 8], P[4 * MAXN], t[NT], x[3 * NT], y[3], z[3], w[3];
 	double N[DM_MAXDEG + 1], R[DM_MAXDEG + 1];
+	double Dn[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)], Dr[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)];
 	struct dm_curve c;
-	int trial, i, nt, p, n, hint, hint1, bad = 0, bad3 = 0, badf = 0, ntrial = 400;
+	int trial, i, nt, p, n, nd, hint, hint1, bad = 0, bad3 = 0, badf = 0, badd = 0, badc = 0, ntrial = 400;
 
 	for (trial = 0; trial < ntrial; trial++) {
 		p = 1 + trial % 5;
@@ -140,6 +249,16 @@ main(void)
 				bad3 += p == 3;
 			}
 		}
+		/* derivatives to order 4, with the hint and without */
+		for (i = 0; i < nt; i += 7)
+			for (nd = 0; nd <= 4; nd++) {
+				double u = t[i] < c.U[p] ? c.U[p] : t[i] > c.U[n] ? c.U[n] : t[i];
+				ref_derivs(&c, p, find_span(n, p, u, c.U), u, nd, Dr);
+				curve_derivs(&c, t[i], nd, Dn);
+				badc += memcmp(Dn, Dr, sizeof(double) * 3 * (size_t)(nd + 1)) != 0;
+				curve_derivs_at(&c, t[i], nd, &hint1, Dn);
+				badc += memcmp(Dn, Dr, sizeof(double) * 3 * (size_t)(nd + 1)) != 0;
+			}
 		/* the basis itself, in every non-empty span, at and between its ends */
 		for (i = 0; i < 40; i++) {
 			int s = rnd_int(p, n - 1);
@@ -154,6 +273,11 @@ main(void)
 				basis_funs3(s, u, U, N);
 				badf += memcmp(N, R, 4 * sizeof(double)) != 0;
 			}
+			for (nd = 0; nd <= p + 1; nd++) {
+				basis_ders(s, u, p, nd, U, Dn);
+				ref_ders(s, u, p, nd, U, Dr);
+				badd += memcmp(Dn, Dr, sizeof(double) * (size_t)((nd + 1) * (p + 1))) != 0;
+			}
 		}
 		curve_free(&c);
 	}
@@ -161,6 +285,10 @@ main(void)
 	    "%d curves of degrees 1-5, %d parameters each", ntrial, NT);
 	ok(bad3 == 0, "the cubic's points written out = the loops'");
 	ok(badf == 0, "basis_funs, and basis_funs3 at p = 3, = A2.2's loop, bit for bit");
+	ok(badc == 0, "curve_derivs(_at), unrolled for the cubic at orders 1 and 2, = A3.2 and "
+	    "A4.2's loops, bit for bit, orders 0 to 4");
+	ok(badd == 0, "basis_ders, its loops unrolled for p = 2 and 3 (nd 1, 2), = A2.3's loops, "
+	    "bit for bit, every degree to 5 and order to p + 1");
 	/* binomial's table against the loop it replaced, and past its end */
 	badf = 0;
 	for (n = 0; n <= DM_MAXDEG + 6; n++)

@@ -11,6 +11,19 @@
 #include "err.h"
 
 /*
+ * For a routine inlined with its degree and order as constants: forced
+ * inline, and its loops unrolled (GCC and Clang; elsewhere plain loops).
+ * Unrolling changes no operation and no order: the same bits.
+ */
+#if defined(__GNUC__)
+#define DM_UNROLL _Pragma("GCC unroll 8")
+#define DM_INLINE __attribute__((always_inline)) inline
+#else
+#define DM_UNROLL
+#define DM_INLINE inline
+#endif
+
+/*
  * Check a knot vector for n functions of degree p against the rules of
  * dm(5): non-decreasing, a non-empty domain, no end knot of multiplicity
  * above p + 1, no interior knot above p.  Returns 0 or -1 with e filled

@@ -213,21 +213,26 @@ curve_derivs_at(const struct dm_curve *c, double t, int d, int *hint, double *ou
 	curve_derivs_in_span(c, find_span_hint(c->n, c->p, t, c->U, hint), t, d, out);
 }
 
-void
-curve_derivs_in_span(const struct dm_curve *c, int s, double t, int d, double *out)
+/*
+ * A3.2 and A4.2 in span s, for curve_derivs_in_span, which inlines it
+ * with the cubic's degree and orders 1 and 2 as constants (the loops
+ * unrolled: DM_UNROLL, basis.h); the same operations in the same order.
+ */
+static DM_INLINE void
+derivs_p(const struct dm_curve *c, int p, int s, double t, int d, double *out)
 {
 	double ders[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)];
 	double A[(DM_MAXDEG + 1) * 4];	/* homogeneous derivatives (A4.2's Aders, wders) */
 	const double *P;
-	int j, k, i, p = c->p;
+	int j, k, i;
 
 	basis_ders(s, t, p, d, c->U, ders);
 	/* A3.2: C^(k)(t) = sum_j N^(k)_{s-p+j}(t) P_{s-p+j}, in 4D when rational */
-	for (k = 0; k <= d; k++) {
+	DM_UNROLL for (k = 0; k <= d; k++) {
 		double *a = A + 4 * k;
 		a[0] = a[1] = a[2] = a[3] = 0;
 		P = c->P + 4 * (s - p);
-		for (j = 0; j <= p; j++, P += 4) {
+		DM_UNROLL for (j = 0; j <= p; j++, P += 4) {
 			double nw = ders[k * (p + 1) + j] * P[3];
 			a[0] += nw * P[0];
 			a[1] += nw * P[1];
@@ -236,23 +241,34 @@ curve_derivs_in_span(const struct dm_curve *c, int s, double t, int d, double *o
 		}
 	}
 	if (!c->rational) {
-		for (k = 0; k <= d; k++)
+		DM_UNROLL for (k = 0; k <= d; k++)
 			memcpy(out + 3 * k, A + 4 * k, 3 * sizeof(double));
 		return;
 	}
 	/* A4.2 (eq. 4.8): C^(k) = (A^(k) - sum_{i=1..k} binom(k,i) w^(i) C^(k-i)) / w */
-	for (k = 0; k <= d; k++) {
+	DM_UNROLL for (k = 0; k <= d; k++) {
 		double v[3];
-		for (j = 0; j < 3; j++)
+		DM_UNROLL for (j = 0; j < 3; j++)
 			v[j] = A[4 * k + j];
-		for (i = 1; i <= k; i++) {
+		DM_UNROLL for (i = 1; i <= k; i++) {
 			double bw = binomial(k, i) * A[4 * i + 3];
-			for (j = 0; j < 3; j++)
+			DM_UNROLL for (j = 0; j < 3; j++)
 				v[j] -= bw * out[3 * (k - i) + j];
 		}
-		for (j = 0; j < 3; j++)
+		DM_UNROLL for (j = 0; j < 3; j++)
 			out[3 * k + j] = v[j] / A[3];
 	}
+}
+
+void
+curve_derivs_in_span(const struct dm_curve *c, int s, double t, int d, double *out)
+{
+	if (c->p == 3 && d == 1)
+		derivs_p(c, 3, s, t, 1, out);
+	else if (c->p == 3 && d == 2)
+		derivs_p(c, 3, s, t, 2, out);
+	else
+		derivs_p(c, c->p, s, t, d, out);
 }
 
 /*
