@@ -1,13 +1,15 @@
 /*
  * test_block.c - the evaluations made faster by doing the same operations
- * in a cheaper frame (the cubic's A2.2 written out, basis_funs3 and
- * basis_funs at p = 3; curve_point, curve_point_at and curve_points_at,
- * a block of points, on top; A2.3 unrolled for degrees 2 and 3, A3.2 and
- * A4.2 for the cubic) give the same doubles, bit for bit, as the
- * general loops they stand for, copied here as they were (A2.2 and
- * A4.1, the span by a binary search; binomial's product loop): random curves of degrees 1 to 5,
- * rational or not, with multiple knots, at parameters in order, out of
- * order, at the knots and beside them, and outside the domain.
+ * in a cheaper frame give the same doubles, bit for bit, as the general
+ * loops they stand for, copied here as they were: the cubic's A2.2
+ * written out (basis_funs3, basis_funs at p = 3) and curve_point,
+ * curve_point_at and curve_points_at (a block of points) on it, against
+ * A2.2 and A4.1's loops with a binary search for the span; A2.3 unrolled
+ * for degrees 2 and 3 and A3.2 and A4.2 for the cubic, against their
+ * loops; binomial's table, against its product loop.  Random curves of
+ * degrees 1 to 5, rational or not, with multiple knots, at parameters in
+ * order, out of order, at the knots and beside them, and outside the
+ * domain.
  */
 #include <math.h>
 #include <string.h>
@@ -15,6 +17,7 @@
 #include "basis.h"
 #include "curve.h"
 #include "dmlimits.h"
+#include "surface.h"
 #include "objects.h"
 #include "tap.h"
 
@@ -148,6 +151,112 @@ ref_derivs(const struct dm_curve *c, int p, int s, double t, int d, double *out)
 	}
 }
 
+#define IDX(k, l) (((k) + (l)) * ((k) + (l) + 1) / 2 + (l))
+
+/* A3.5 and A4.3's loops on ref_funs, as surface.c has them for every degree. */
+static void
+ref_spoint(const struct dm_surface *s, int p, int q, int su, int sv, double u,
+    double v, double out[3])
+{
+	double Nu[DM_MAXDEG + 1], Nv[DM_MAXDEG + 1], tmp[(DM_MAXDEG + 1) * 4];
+	double a[4] = { 0, 0, 0, 0 };
+	int r, c, j;
+
+	ref_funs(su, u, p, s->U, Nu);
+	ref_funs(sv, v, q, s->V, Nv);
+	for (c = 0; c <= q; c++) {
+		double *t = tmp + 4 * c;
+		t[0] = t[1] = t[2] = t[3] = 0;
+		for (r = 0; r <= p; r++) {
+			const double *P = s->P + 4 * ((size_t)(su - p + r) * s->nv + (sv - q + c));
+			double nw = Nu[r] * P[3];
+			t[0] += nw * P[0];
+			t[1] += nw * P[1];
+			t[2] += nw * P[2];
+			t[3] += nw;
+		}
+	}
+	for (c = 0; c <= q; c++)
+		for (j = 0; j < 4; j++)
+			a[j] += Nv[c] * tmp[4 * c + j];
+	for (j = 0; j < 3; j++)
+		out[j] = s->rational ? a[j] / a[3] : a[j];
+}
+
+/* A3.6 and A4.4's loops on ref_ders, as surface.c has them for every degree. */
+static void
+ref_sderivs(const struct dm_surface *s, int p, int q, int su, int sv, double u,
+    double v, int d, double *out)
+{
+	double Nu[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)], Nv[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)];
+	double A[(DM_MAXDEG + 1) * (DM_MAXDEG + 2) / 2 * 4];	/* homogeneous SKL */
+	double tmp[(DM_MAXDEG + 1) * 4];
+	int k, l, r, c, j, i;
+
+	ref_ders(su, u, p, d, s->U, Nu);
+	ref_ders(sv, v, q, d, s->V, Nv);
+	/* A3.6: SKL[k][l] = sum_r N^(k)_r(u) sum_c N^(l)_c(v) P_rc, in 4D */
+	for (k = 0; k <= d; k++) {
+		for (c = 0; c <= q; c++) {
+			double *t = tmp + 4 * c;
+			t[0] = t[1] = t[2] = t[3] = 0;
+			for (r = 0; r <= p; r++) {
+				const double *P = s->P + 4 * ((size_t)(su - p + r) * s->nv + (sv - q + c));
+				double nw = Nu[k * (p + 1) + r] * P[3];
+				t[0] += nw * P[0];
+				t[1] += nw * P[1];
+				t[2] += nw * P[2];
+				t[3] += nw;
+			}
+		}
+		for (l = 0; l <= d - k; l++) {
+			double *a = A + 4 * IDX(k, l);
+			a[0] = a[1] = a[2] = a[3] = 0;
+			for (c = 0; c <= q; c++) {
+				double nv = Nv[l * (q + 1) + c];
+				for (j = 0; j < 4; j++)
+					a[j] += nv * tmp[4 * c + j];
+			}
+		}
+	}
+	if (!s->rational) {
+		for (k = 0; k <= d; k++)
+			for (l = 0; l <= d - k; l++)
+				memcpy(out + 3 * IDX(k, l), A + 4 * IDX(k, l), 3 * sizeof(double));
+		return;
+	}
+	/* A4.4 (eq. 4.20) */
+	for (k = 0; k <= d; k++) {
+		for (l = 0; l <= d - k; l++) {
+			double v3[3];
+			for (j = 0; j < 3; j++)
+				v3[j] = A[4 * IDX(k, l) + j];
+			for (j = 1; j <= l; j++) {
+				double bw = binomial(l, j) * A[4 * IDX(0, j) + 3];
+				for (c = 0; c < 3; c++)
+					v3[c] -= bw * out[3 * IDX(k, l - j) + c];
+			}
+			for (i = 1; i <= k; i++) {
+				double bw = binomial(k, i) * A[4 * IDX(i, 0) + 3];
+				double v2[3];
+				for (c = 0; c < 3; c++) {
+					v3[c] -= bw * out[3 * IDX(k - i, l) + c];
+					v2[c] = 0;
+				}
+				for (j = 1; j <= l; j++) {
+					double bw2 = binomial(l, j) * A[4 * IDX(i, j) + 3];
+					for (c = 0; c < 3; c++)
+						v2[c] += bw2 * out[3 * IDX(k - i, l - j) + c];
+				}
+				for (c = 0; c < 3; c++)
+					v3[c] -= binomial(k, i) * v2[c];
+			}
+			for (c = 0; c < 3; c++)
+				out[3 * IDX(k, l) + c] = v3[c] / A[3];
+		}
+	}
+}
+
 /* A4.1 on ref_funs, the domain clamped and the span searched as curve.c does. */
 static void
 ref_point(const struct dm_curve *c, double t, double out[3])
@@ -209,6 +318,52 @@ params(const struct dm_curve *c, double *t)
 	while (k < NT)
 		t[k++] = rnd_in(a - 0.1, b + 0.1);
 	return k;
+}
+
+/*
+ * Random surfaces of degrees 1 to 4 each way (the unrolled 3 x 3, 3 x 2
+ * and 2 x 3 among them), rational or not: points and derivatives to
+ * order 3, with hints and without, against the loops.
+ */
+static int
+surfaces(void)
+{
+	double U[MAXN + 8], V[MAXN + 8], P[4 * 12 * 10], x[3 * 10], y[3 * 10];
+	struct dm_surface s;
+	int trial, i, p, q, nu, nv, d, bad = 0, hint[2] = { -1, -1 };
+
+	for (trial = 0; trial < 160; trial++) {
+		p = 1 + trial % 4;
+		q = 1 + trial / 4 % 4;
+		nu = rnd_int(p + 1, 12);
+		nv = rnd_int(q + 1, 10);
+		random_knots(nu, p, U);
+		random_knots(nv, q, V);
+		random_points(P, nu * nv, trial % 2, 10);
+		make_surface(&s, nu, nv, p, q, U, V, P, trial % 2);
+		for (i = 0; i < 200; i++) {
+			double u = i % 10 == 0 ? U[rnd_int(p, nu)] : rnd_in(U[p] - 0.1, U[nu] + 0.1);
+			double v = i % 10 == 1 ? V[rnd_int(q, nv)] : rnd_in(V[q] - 0.1, V[nv] + 0.1);
+			double cu = u < U[p] ? U[p] : u > U[nu] ? U[nu] : u;
+			double cv = v < V[q] ? V[q] : v > V[nv] ? V[nv] : v;
+			int su = find_span(nu, p, cu, U), sv = find_span(nv, q, cv, V);
+			ref_spoint(&s, p, q, su, sv, cu, cv, y);
+			surface_point(&s, u, v, x);
+			bad += memcmp(x, y, 3 * sizeof(double)) != 0;
+			surface_point_at(&s, u, v, hint, x);
+			bad += memcmp(x, y, 3 * sizeof(double)) != 0;
+			for (d = 0; d <= 3; d++) {
+				size_t nb = 3 * sizeof(double) * (size_t)((d + 1) * (d + 2) / 2);
+				ref_sderivs(&s, p, q, su, sv, cu, cv, d, y);
+				surface_derivs(&s, u, v, d, x);
+				bad += memcmp(x, y, nb) != 0;
+				surface_derivs_at(&s, u, v, d, hint, x);
+				bad += memcmp(x, y, nb) != 0;
+			}
+		}
+		surface_free(&s);
+	}
+	return bad;
 }
 
 int
@@ -289,6 +444,8 @@ main(void)
 	    "A4.2's loops, bit for bit, orders 0 to 4");
 	ok(badd == 0, "basis_ders, its loops unrolled for p = 2 and 3 (nd 1, 2), = A2.3's loops, "
 	    "bit for bit, every degree to 5 and order to p + 1");
+	ok(surfaces() == 0, "surface_point and surface_derivs (and _at), unrolled for degrees 3 x 3, "
+	    "3 x 2 and 2 x 3, = A3.5, A4.3, A3.6 and A4.4's loops, bit for bit, orders 0 to 3");
 	/* binomial's table against the loop it replaced, and past its end */
 	badf = 0;
 	for (n = 0; n <= DM_MAXDEG + 6; n++)

@@ -56,22 +56,24 @@ clamp(double x, double lo, double hi)
 /*
  * S(u, v) in the spans su, sv (A3.5, A4.3): the sums of surface_derivs at
  * order 0 in the same order, so the same doubles, without A2.3's
- * derivative tables.
+ * derivative tables.  point_in_spans inlines it with the commonest
+ * degrees as constants (the loops unrolled: DM_UNROLL, basis.h); the
+ * same operations in the same order.
  */
-static void
-point_in_spans(const struct dm_surface *s, int su, int sv, double u, double v,
-    double out[3])
+static DM_INLINE void
+point_pq(const struct dm_surface *s, int p, int q, int su, int sv, double u,
+    double v, double out[3])
 {
 	double Nu[DM_MAXDEG + 1], Nv[DM_MAXDEG + 1], tmp[(DM_MAXDEG + 1) * 4];
 	double a[4] = { 0, 0, 0, 0 };
-	int r, c, j, p = s->p, q = s->q;
+	int r, c, j;
 
 	basis_funs(su, u, p, s->U, Nu);
 	basis_funs(sv, v, q, s->V, Nv);
-	for (c = 0; c <= q; c++) {
+	DM_UNROLL for (c = 0; c <= q; c++) {
 		double *t = tmp + 4 * c;
 		t[0] = t[1] = t[2] = t[3] = 0;
-		for (r = 0; r <= p; r++) {
+		DM_UNROLL for (r = 0; r <= p; r++) {
 			const double *P = s->P + 4 * ((size_t)(su - p + r) * s->nv + (sv - q + c));
 			double nw = Nu[r] * P[3];
 			t[0] += nw * P[0];
@@ -80,11 +82,25 @@ point_in_spans(const struct dm_surface *s, int su, int sv, double u, double v,
 			t[3] += nw;
 		}
 	}
-	for (c = 0; c <= q; c++)
-		for (j = 0; j < 4; j++)
+	DM_UNROLL for (c = 0; c <= q; c++)
+		DM_UNROLL for (j = 0; j < 4; j++)
 			a[j] += Nv[c] * tmp[4 * c + j];
-	for (j = 0; j < 3; j++)
+	DM_UNROLL for (j = 0; j < 3; j++)
 		out[j] = s->rational ? a[j] / a[3] : a[j];
+}
+
+static void
+point_in_spans(const struct dm_surface *s, int su, int sv, double u, double v,
+    double out[3])
+{
+	if (s->p == 3 && s->q == 3)
+		point_pq(s, 3, 3, su, sv, u, v, out);
+	else if (s->p == 3 && s->q == 2)
+		point_pq(s, 3, 2, su, sv, u, v, out);
+	else if (s->p == 2 && s->q == 3)
+		point_pq(s, 2, 3, su, sv, u, v, out);
+	else
+		point_pq(s, s->p, s->q, su, sv, u, v, out);
 }
 
 void
@@ -148,24 +164,28 @@ surface_derivs_in_spans(const struct dm_surface *s, int su, int sv, double u,
 	derivs_in_spans(s, su, sv, u, v, d, out);
 }
 
-/* A3.6 and A4.4 in the spans su, sv. */
-static void
-derivs_in_spans(const struct dm_surface *s, int su, int sv, double u, double v,
-    int d, double *out)
+/*
+ * A3.6 and A4.4 in the spans su, sv, for derivs_in_spans, which inlines
+ * it with the commonest degrees at order 1 as constants (the loops
+ * unrolled: DM_UNROLL, basis.h); the same operations in the same order.
+ */
+static DM_INLINE void
+derivs_pq(const struct dm_surface *s, int p, int q, int su, int sv, double u,
+    double v, int d, double *out)
 {
 	double Nu[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)], Nv[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)];
 	double A[(DM_MAXDEG + 1) * (DM_MAXDEG + 2) / 2 * 4];	/* homogeneous SKL */
 	double tmp[(DM_MAXDEG + 1) * 4];
-	int k, l, r, c, j, i, p = s->p, q = s->q;
+	int k, l, r, c, j, i;
 
 	basis_ders(su, u, p, d, s->U, Nu);
 	basis_ders(sv, v, q, d, s->V, Nv);
 	/* A3.6: SKL[k][l] = sum_r N^(k)_r(u) sum_c N^(l)_c(v) P_rc, in 4D */
-	for (k = 0; k <= d; k++) {
-		for (c = 0; c <= q; c++) {
+	DM_UNROLL for (k = 0; k <= d; k++) {
+		DM_UNROLL for (c = 0; c <= q; c++) {
 			double *t = tmp + 4 * c;
 			t[0] = t[1] = t[2] = t[3] = 0;
-			for (r = 0; r <= p; r++) {
+			DM_UNROLL for (r = 0; r <= p; r++) {
 				const double *P = s->P + 4 * ((size_t)(su - p + r) * s->nv + (sv - q + c));
 				double nw = Nu[k * (p + 1) + r] * P[3];
 				t[0] += nw * P[0];
@@ -174,52 +194,67 @@ derivs_in_spans(const struct dm_surface *s, int su, int sv, double u, double v,
 				t[3] += nw;
 			}
 		}
-		for (l = 0; l <= d - k; l++) {
+		DM_UNROLL for (l = 0; l <= d - k; l++) {
 			double *a = A + 4 * IDX(k, l);
 			a[0] = a[1] = a[2] = a[3] = 0;
-			for (c = 0; c <= q; c++) {
+			DM_UNROLL for (c = 0; c <= q; c++) {
 				double nv = Nv[l * (q + 1) + c];
-				for (j = 0; j < 4; j++)
+				DM_UNROLL for (j = 0; j < 4; j++)
 					a[j] += nv * tmp[4 * c + j];
 			}
 		}
 	}
 	if (!s->rational) {
-		for (k = 0; k <= d; k++)
-			for (l = 0; l <= d - k; l++)
+		DM_UNROLL for (k = 0; k <= d; k++)
+			DM_UNROLL for (l = 0; l <= d - k; l++)
 				memcpy(out + 3 * IDX(k, l), A + 4 * IDX(k, l), 3 * sizeof(double));
 		return;
 	}
 	/* A4.4 (eq. 4.20) */
-	for (k = 0; k <= d; k++) {
-		for (l = 0; l <= d - k; l++) {
+	DM_UNROLL for (k = 0; k <= d; k++) {
+		DM_UNROLL for (l = 0; l <= d - k; l++) {
 			double v3[3];
-			for (j = 0; j < 3; j++)
+			DM_UNROLL for (j = 0; j < 3; j++)
 				v3[j] = A[4 * IDX(k, l) + j];
-			for (j = 1; j <= l; j++) {
+			DM_UNROLL for (j = 1; j <= l; j++) {
 				double bw = binomial(l, j) * A[4 * IDX(0, j) + 3];
-				for (c = 0; c < 3; c++)
+				DM_UNROLL for (c = 0; c < 3; c++)
 					v3[c] -= bw * out[3 * IDX(k, l - j) + c];
 			}
-			for (i = 1; i <= k; i++) {
+			DM_UNROLL for (i = 1; i <= k; i++) {
 				double bw = binomial(k, i) * A[4 * IDX(i, 0) + 3];
 				double v2[3];
-				for (c = 0; c < 3; c++) {
+				DM_UNROLL for (c = 0; c < 3; c++) {
 					v3[c] -= bw * out[3 * IDX(k - i, l) + c];
 					v2[c] = 0;
 				}
-				for (j = 1; j <= l; j++) {
+				DM_UNROLL for (j = 1; j <= l; j++) {
 					double bw2 = binomial(l, j) * A[4 * IDX(i, j) + 3];
-					for (c = 0; c < 3; c++)
+					DM_UNROLL for (c = 0; c < 3; c++)
 						v2[c] += bw2 * out[3 * IDX(k - i, l - j) + c];
 				}
-				for (c = 0; c < 3; c++)
+				DM_UNROLL for (c = 0; c < 3; c++)
 					v3[c] -= binomial(k, i) * v2[c];
 			}
-			for (c = 0; c < 3; c++)
+			DM_UNROLL for (c = 0; c < 3; c++)
 				out[3 * IDX(k, l) + c] = v3[c] / A[3];
 		}
 	}
+}
+
+/* A3.6 and A4.4 in the spans su, sv: the meshes' normals are order 1. */
+static void
+derivs_in_spans(const struct dm_surface *s, int su, int sv, double u, double v,
+    int d, double *out)
+{
+	if (d == 1 && s->p == 3 && s->q == 3)
+		derivs_pq(s, 3, 3, su, sv, u, v, 1, out);
+	else if (d == 1 && s->p == 3 && s->q == 2)
+		derivs_pq(s, 3, 2, su, sv, u, v, 1, out);
+	else if (d == 1 && s->p == 2 && s->q == 3)
+		derivs_pq(s, 2, 3, su, sv, u, v, 1, out);
+	else
+		derivs_pq(s, s->p, s->q, su, sv, u, v, d, out);
 }
 
 /*
