@@ -20,6 +20,7 @@ static const char usage[] =
 
 #define MAXPARAM 1000000000L	/* most parameters per direction of -n */
 #define MAXOPT 4096		/* most -t and -p options */
+#define GRID_BLOCK 256		/* parameters of -n evaluated together */
 
 struct params {
 	long n, nu, nv;		/* -n: curves, and the surface grid */
@@ -181,6 +182,40 @@ proj_row(struct dm_out *o, const double *t, int dim, const double pt[3], double 
 	out_char(o, '\n');
 }
 
+/*
+ * -n N points of a curve, evaluated a block at a time (curve_points_at:
+ * the same numbers as curve_row's, with the divisions of consecutive
+ * points overlapping; at -d K a point's derivatives after another's),
+ * then written.
+ */
+static void
+curve_grid(struct dm_out *o, const struct dm_curve *c, const struct params *pa)
+{
+	static double D[3 * (DM_MAXDEG + 1) * GRID_BLOCK];	/* 150 KiB: off the stack */
+	double t[GRID_BLOCK], a = curve_tmin(c), b = curve_tmax(c);
+	long i0;
+	int i, m, w = 3 * (pa->d + 1), hint = -1;
+
+	for (i0 = 0; i0 < pa->n; i0 += m) {
+		m = pa->n - i0 < GRID_BLOCK ? (int)(pa->n - i0) : GRID_BLOCK;
+		for (i = 0; i < m; i++)
+			t[i] = lerp_param(a, b, i0 + i, pa->n);
+		if (pa->d == 0)
+			curve_points_at(c, t, m, &hint, D);
+		else
+			for (i = 0; i < m; i++)
+				curve_derivs_at(c, t[i], pa->d, &hint, D + w * i);
+		for (i = 0; i < m; i++) {
+			if (pa->u) {
+				out_num(o, t[i]);
+				out_char(o, ' ');
+			}
+			out_nums(o, D + w * i, w);
+			out_char(o, '\n');
+		}
+	}
+}
+
 static void
 eval_curve(struct dm_out *o, const struct dm_curve *c, const struct params *pa)
 {
@@ -202,8 +237,7 @@ eval_curve(struct dm_out *o, const struct dm_curve *c, const struct params *pa)
 			curve_row(o, c, pa->fv[1][i], &hint, pa);
 		return;
 	}
-	for (i = 0; i < pa->n; i++)
-		curve_row(o, c, lerp_param(curve_tmin(c), curve_tmax(c), i, pa->n), &hint, pa);
+	curve_grid(o, c, pa);
 }
 
 static void

@@ -133,6 +133,21 @@ test_nul(void)
 	fails_at("a NUL byte is refused at its line", s1, sizeof s1 - 1, 2, DM_EINPUT, "NUL");
 	fails_at("a NUL byte on the first line", s2, sizeof s2 - 1, 1, DM_EINPUT, "NUL");
 	fails_at("a NUL byte in a comment is refused too", s3, sizeof s3 - 1, 2, DM_EINPUT, "NUL");
+	/* the tokenizer finds them as it goes: wherever in the line they are */
+	{
+		static const char s4[] = "a b\n  \0 c\n";
+		static const char s5[] = "a b\nc d#e \0\n";
+		static const char s6[] = "a\nb c \0\r\n";
+		static const char s7[] = "\357\273\277\0a\n";
+		static const char s8[] = "a\nb\n\t\0\n";
+		static const char s9[] = "a\nb c\0\n";
+		fails_at("a NUL byte among the spaces before a token", s4, sizeof s4 - 1, 2, DM_EINPUT, "NUL");
+		fails_at("a NUL byte after a comment glued to a token", s5, sizeof s5 - 1, 2, DM_EINPUT, "NUL");
+		fails_at("a NUL byte before the CR", s6, sizeof s6 - 1, 2, DM_EINPUT, "NUL");
+		fails_at("a NUL byte after the byte-order mark", s7, sizeof s7 - 1, 1, DM_EINPUT, "NUL");
+		fails_at("a NUL byte in a line of spaces", s8, sizeof s8 - 1, 3, DM_EINPUT, "NUL");
+		fails_at("a NUL byte last in a line", s9, sizeof s9 - 1, 2, DM_EINPUT, "NUL");
+	}
 }
 
 /*
@@ -323,6 +338,40 @@ test_quote(void)
 	    "quote: a 10-byte buffer gets a prefix and \"...\", NUL within it (got \"%.10s\")", small);
 }
 
+/* lines_left: what is not yet returned of a regular file, 0 for a stream. */
+static void
+test_left(void)
+{
+	static const char text[] = "a b\nc\n\nd e f\n";
+	struct lines l;
+	struct dm_err e;
+	FILE *f = tmpfile();
+	size_t left[4];
+	int k = 0, r;
+
+	if (f == NULL || fputs(text, f) < 0 || fflush(f) != 0 || fseek(f, 0, SEEK_SET) != 0 ||
+	    lines_open(&l, f, "t.dm", &e) < 0) {
+		ok(0, "lines_left: no temporary file");
+		return;
+	}
+	left[k++] = lines_left(&l);
+	while ((r = lines_next(&l, &e)) > 0 && k < 4)
+		left[k++] = lines_left(&l);
+	ok(k == 4 && left[0] == 13 && left[1] == 9 && left[2] == 7 && left[3] == 0,
+	    "lines_left: 13, 9, 7, 0 bytes of a file left before and after each line (%zu %zu %zu %zu)",
+	    left[0], left[1], left[2], left[3]);
+	lines_close(&l);
+	fclose(f);
+	f = fmemopen((void *)text, sizeof text - 1, "r");
+	if (f == NULL || lines_open(&l, f, "t.dm", &e) < 0) {
+		ok(0, "lines_left: no stream");
+		return;
+	}
+	ok(lines_left(&l) == 0, "lines_left: a stream of unknown size gives 0");
+	lines_close(&l);
+	fclose(f);
+}
+
 int
 main(void)
 {
@@ -334,5 +383,6 @@ main(void)
 	test_most_tokens();
 	test_read_error();
 	test_quote();
+	test_left();
 	return tap_done("test_lines");
 }

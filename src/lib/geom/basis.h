@@ -11,6 +11,19 @@
 #include "err.h"
 
 /*
+ * For a routine inlined with its degree and order as constants: forced
+ * inline, and its loops unrolled (GCC and Clang; elsewhere plain loops).
+ * Unrolling changes no operation and no order: the same bits.
+ */
+#if defined(__GNUC__)
+#define DM_UNROLL _Pragma("GCC unroll 8")
+#define DM_INLINE __attribute__((always_inline)) inline
+#else
+#define DM_UNROLL
+#define DM_INLINE inline
+#endif
+
+/*
  * Check a knot vector for n functions of degree p against the rules of
  * dm(5): non-decreasing, a non-empty domain, no end knot of multiplicity
  * above p + 1, no interior knot above p.  Returns 0 or -1 with e filled
@@ -24,7 +37,8 @@ void knots_clamped_uniform(int n, int p, double *U);
 
 /*
  * The binomial coefficient n over k, exact in a double for n <= DM_MAXDEG
- * (the rational derivative formulas, eqs. 4.8 and 4.20, need it).
+ * (the rational derivative formulas, eqs. 4.8 and 4.20, need it): a table
+ * look-up there, O(1); O(k) beyond.
  */
 double binomial(int n, int k);
 
@@ -47,6 +61,44 @@ int find_span_hint(int n, int p, double u, const double *U, int *hint);
 
 /* A2.2: the p + 1 non-zero basis functions N[s-p..s] at u in span s. */
 void basis_funs(int s, double u, int p, const double *U, double *N);
+
+/*
+ * basis_funs for p = 3 written out, inline: the loop's operations on the
+ * same operands in the same order (so the same bits; tests/unit/
+ * test_block.c holds it to the loop), with no loop bounds to test and,
+ * inlined into a caller whose N is local, no N, left or right in memory.
+ * The cubic is most of what the tools evaluate.  O(1).
+ */
+static inline void
+basis_funs3(int s, double u, const double *U, double *N)
+{
+	double l1, l2, l3, r1, r2, r3, n0, n1, n2, t, sv;
+
+	l1 = u - U[s];
+	r1 = U[s + 1] - u;
+	t = 1.0 / (r1 + l1);	/* N[0] = 1 over the first divisor */
+	n0 = 0.0 + r1 * t;	/* saved starts at 0: 0 + -0 is +0 */
+	n1 = l1 * t;
+	l2 = u - U[s - 1];
+	r2 = U[s + 2] - u;
+	t = n0 / (r1 + l2);
+	n0 = 0.0 + r1 * t;
+	sv = l2 * t;
+	t = n1 / (r2 + l1);
+	n1 = sv + r2 * t;
+	n2 = l1 * t;
+	l3 = u - U[s - 2];
+	r3 = U[s + 3] - u;
+	t = n0 / (r1 + l3);
+	N[0] = 0.0 + r1 * t;
+	sv = l3 * t;
+	t = n1 / (r2 + l2);
+	N[1] = sv + r2 * t;
+	sv = l2 * t;
+	t = n2 / (r3 + l1);
+	N[2] = sv + r3 * t;
+	N[3] = l1 * t;
+}
 
 /*
  * A2.3: ders[k * (p + 1) + j] = k-th derivative of N[s-p+j] at u, for

@@ -79,7 +79,7 @@ clamp_domain(const struct dm_curve *c, double t)
 
 /* C(t) in span s (A3.1, or A4.1 in homogeneous coordinates w x, w y, w z, w). */
 static void
-point_in_span(const struct dm_curve *c, int s, double t, double out[3])
+point_in_span_p(const struct dm_curve *c, int s, double t, double out[3])
 {
 	double N[DM_MAXDEG + 1], h[4] = { 0, 0, 0, 0 };
 	const double *P;
@@ -102,6 +102,70 @@ point_in_span(const struct dm_curve *c, int s, double t, double out[3])
 		out[0] = h[0];
 		out[1] = h[1];
 		out[2] = h[2];
+	}
+}
+
+/*
+ * point_in_span_p for p = 3 with A2.2 inline (basis_funs3) and the sums
+ * written out: its operations on the same operands in the same order (so
+ * the same bits), on values kept in registers instead of N[], left[] and
+ * right[] in memory behind loops of variable bounds.  The sums start
+ * from 0 as there (0 + -0 is +0).
+ */
+static void
+point_in_span3(const struct dm_curve *c, int s, double u, double out[3])
+{
+	const double *U = c->U, *P = c->P + 4 * (s - 3);
+	double N[4], n0, n1, n2, n3, h0, h1, h2, h3;
+
+	basis_funs3(s, u, U, N);
+	n0 = N[0];
+	n1 = N[1];
+	n2 = N[2];
+	n3 = N[3];
+	n0 *= P[3];
+	n1 *= P[7];
+	n2 *= P[11];
+	n3 *= P[15];
+	h0 = 0.0 + n0 * P[0] + n1 * P[4] + n2 * P[8] + n3 * P[12];
+	h1 = 0.0 + n0 * P[1] + n1 * P[5] + n2 * P[9] + n3 * P[13];
+	h2 = 0.0 + n0 * P[2] + n1 * P[6] + n2 * P[10] + n3 * P[14];
+	if (!c->rational) {
+		out[0] = h0;
+		out[1] = h1;
+		out[2] = h2;
+		return;
+	}
+	h3 = 0.0 + n0 + n1 + n2 + n3;
+	out[0] = h0 / h3;
+	out[1] = h1 / h3;
+	out[2] = h2 / h3;
+}
+
+/* C(t) in span s: the cubic's own code, or any degree's. */
+static void
+point_in_span(const struct dm_curve *c, int s, double t, double out[3])
+{
+	if (c->p == 3)
+		point_in_span3(c, s, t, out);
+	else
+		point_in_span_p(c, s, t, out);
+}
+
+void
+curve_points_at(const struct dm_curve *c, const double *t, int n, int *hint,
+    double *out)
+{
+	const double *U = c->U;
+	int i, s;
+
+	for (i = 0; i < n; i++, out += 3) {
+		double u = clamp_domain(c, t[i]);
+		/* find_span_hint's first test, taken here without the call */
+		s = *hint;
+		if (!(s >= c->p && s < c->n && U[s] <= u && u < U[s + 1]))
+			s = find_span_hint(c->n, c->p, u, U, hint);
+		point_in_span(c, s, u, out);
 	}
 }
 
@@ -149,21 +213,26 @@ curve_derivs_at(const struct dm_curve *c, double t, int d, int *hint, double *ou
 	curve_derivs_in_span(c, find_span_hint(c->n, c->p, t, c->U, hint), t, d, out);
 }
 
-void
-curve_derivs_in_span(const struct dm_curve *c, int s, double t, int d, double *out)
+/*
+ * A3.2 and A4.2 in span s, for curve_derivs_in_span, which inlines it
+ * with the cubic's degree and orders 1 and 2 as constants (the loops
+ * unrolled: DM_UNROLL, basis.h); the same operations in the same order.
+ */
+static DM_INLINE void
+derivs_p(const struct dm_curve *c, int p, int s, double t, int d, double *out)
 {
 	double ders[(DM_MAXDEG + 1) * (DM_MAXDEG + 1)];
 	double A[(DM_MAXDEG + 1) * 4];	/* homogeneous derivatives (A4.2's Aders, wders) */
 	const double *P;
-	int j, k, i, p = c->p;
+	int j, k, i;
 
 	basis_ders(s, t, p, d, c->U, ders);
 	/* A3.2: C^(k)(t) = sum_j N^(k)_{s-p+j}(t) P_{s-p+j}, in 4D when rational */
-	for (k = 0; k <= d; k++) {
+	DM_UNROLL for (k = 0; k <= d; k++) {
 		double *a = A + 4 * k;
 		a[0] = a[1] = a[2] = a[3] = 0;
 		P = c->P + 4 * (s - p);
-		for (j = 0; j <= p; j++, P += 4) {
+		DM_UNROLL for (j = 0; j <= p; j++, P += 4) {
 			double nw = ders[k * (p + 1) + j] * P[3];
 			a[0] += nw * P[0];
 			a[1] += nw * P[1];
@@ -172,23 +241,34 @@ curve_derivs_in_span(const struct dm_curve *c, int s, double t, int d, double *o
 		}
 	}
 	if (!c->rational) {
-		for (k = 0; k <= d; k++)
+		DM_UNROLL for (k = 0; k <= d; k++)
 			memcpy(out + 3 * k, A + 4 * k, 3 * sizeof(double));
 		return;
 	}
 	/* A4.2 (eq. 4.8): C^(k) = (A^(k) - sum_{i=1..k} binom(k,i) w^(i) C^(k-i)) / w */
-	for (k = 0; k <= d; k++) {
+	DM_UNROLL for (k = 0; k <= d; k++) {
 		double v[3];
-		for (j = 0; j < 3; j++)
+		DM_UNROLL for (j = 0; j < 3; j++)
 			v[j] = A[4 * k + j];
-		for (i = 1; i <= k; i++) {
+		DM_UNROLL for (i = 1; i <= k; i++) {
 			double bw = binomial(k, i) * A[4 * i + 3];
-			for (j = 0; j < 3; j++)
+			DM_UNROLL for (j = 0; j < 3; j++)
 				v[j] -= bw * out[3 * (k - i) + j];
 		}
-		for (j = 0; j < 3; j++)
+		DM_UNROLL for (j = 0; j < 3; j++)
 			out[3 * k + j] = v[j] / A[3];
 	}
+}
+
+void
+curve_derivs_in_span(const struct dm_curve *c, int s, double t, int d, double *out)
+{
+	if (c->p == 3 && d == 1)
+		derivs_p(c, 3, s, t, 1, out);
+	else if (c->p == 3 && d == 2)
+		derivs_p(c, 3, s, t, 2, out);
+	else
+		derivs_p(c, c->p, s, t, d, out);
 }
 
 /*

@@ -41,6 +41,7 @@ struct parser {
 	/* the stiffness block */
 	struct dm_stiffness *stiff;
 	int have_alpha, have_beta, have_band, nrows;
+	size_t lastkw;		/* the keywords[] entry of the line before */
 };
 
 #define FILE_LINE(ps) (ps)->in.name, (ps)->in.lineno
@@ -221,11 +222,45 @@ read_size(struct parser *ps)
 	return 0;
 }
 
+/*
+ * A block's control points grow by doubling until CP_RESERVE doubles,
+ * then in one step to room for every cp record the block can still hold:
+ * the size record's nu nv, else what the rest of a regular file could
+ * hold (a record is at least 9 bytes, "cp 0 0 0" and its LF).  A large
+ * net is then not copied into fresh pages at every doubling (on a
+ * virtual machine the first touch of a page costs more than the copy);
+ * only the pages written are touched, and take_cp gives the rest back.
+ * Where the size is unknown (a pipe) the doubling goes on; a reservation
+ * refused is no error, the doubling goes on too.
+ */
+#define CP_RESERVE	(1 << 16)
+
+static void
+reserve_cp(struct parser *ps)
+{
+	struct mem_dvec *d = &ps->cp;
+	size_t want, left = lines_left(&ps->in), most = 4 * (size_t)DM_MAXCP;
+	double *v;
+
+	if (ps->block == SURFACE && ps->nu >= 0)
+		want = 4 * (size_t)ps->nu * (size_t)ps->nv;
+	else if (left > 0)
+		want = d->n + 4 * (left / 9 + 1);
+	else
+		return;
+	if (want > most)
+		want = most;
+	if (want <= 2 * d->cap || (v = mem_grow(d->v, d->n, want, sizeof *v)) == NULL)
+		return;
+	d->v = v;
+	d->cap = want;
+}
+
 static int
 read_cp(struct parser *ps)
 {
 	double x[4];
-	int k, n = ntok(ps) - 1;
+	int n = ntok(ps) - 1;
 	size_t have = ps->cp.n / 4;
 
 	if (n != 3 && n != 4)
@@ -249,9 +284,10 @@ read_cp(struct parser *ps)
 	if (have >= (size_t)DM_MAXCP)
 		return dm_errc(ps->e, DM_ELIMIT, FILE_LINE(ps),
 		    "more than %ld control points", (long)DM_MAXCP);
-	for (k = 0; k < 4; k++)
-		if (mem_dvec_push(&ps->cp, x[k], 4 * (size_t)DM_MAXCP) < 0)
-			return nomem(ps);
+	if (ps->cp.n == ps->cp.cap && ps->cp.cap >= CP_RESERVE)
+		reserve_cp(ps);
+	if (mem_dvec_append(&ps->cp, x, 4, 4 * (size_t)DM_MAXCP) < 0)
+		return nomem(ps);
 	return 0;
 }
 
@@ -276,8 +312,12 @@ new_object(struct parser *ps)
 static double *
 take_cp(struct parser *ps, double *allocated)
 {
-	double *v = ps->cp.v;
+	double *v = ps->cp.v, *w;
 
+	/* a reservation's unwritten tail given back: shrinking moves nothing */
+	if (ps->cp.cap > ps->cp.n + CP_RESERVE && ps->cp.n > 0 &&
+	    (w = realloc(v, ps->cp.n * sizeof *v)) != NULL)
+		v = w;
 	free(allocated);
 	memset(&ps->cp, 0, sizeof ps->cp);
 	return v;
@@ -670,17 +710,26 @@ known_keyword(const char *k)
 	return record_kind(k) != DM_REC_NKIND;
 }
 
-/* One line in the block being read: -2 when its keyword has no place here. */
+/*
+ * One line in the block being read: -2 when its keyword has no place here.
+ * The keyword of the line before is tried first: a block is mostly a run
+ * of cp lines.  No keyword is in the table twice for one block, so that
+ * is the entry the search would find.
+ */
 static int
 parse_line(struct parser *ps)
 {
 	const char *kw = tok(ps, 0);
-	size_t i;
+	size_t i = ps->lastkw;
 	int r;
 
+	if (keywords[i].block == ps->block && strcmp(keywords[i].name, kw) == 0)
+		return keywords[i].line(ps);
 	for (i = 0; i < NKEYWORDS; i++)
-		if (keywords[i].block == ps->block && strcmp(keywords[i].name, kw) == 0)
+		if (keywords[i].block == ps->block && strcmp(keywords[i].name, kw) == 0) {
+			ps->lastkw = i;
 			return keywords[i].line(ps);
+		}
 	if (ps->block == TOP && (r = record_line(ps)) <= 0)
 		return r;
 	return -2;
