@@ -5,7 +5,12 @@
  * driver (tests/fuzz/build).  The first byte of an input picks one of the
  * tool's option sets (tests/fuzz/TOOL.args, one set a line; @OUT@ is a
  * scratch output path, @IN@ the input file; without @IN@ the input comes
- * on standard input); the remaining bytes are the input file.
+ * on standard input); the remaining bytes are the input file.  A tool that
+ * reads several files (dmwarp: the OBJ on standard input, a rest and a
+ * pose file, memberships) names them @IN2@ and @IN3@ besides @IN@ or
+ * standard input: in such a set the bytes are cut at each line "%%" into
+ * the first file (@IN@ or standard input), the second and the third (a
+ * file the cuts leave out is empty).
  *
  * Tools end with exit(): the link wraps exit (-Wl,--wrap=exit) so that a
  * call during tool_main jumps back here.  An exiting process leaves its
@@ -48,8 +53,9 @@ extern int optind;
 #define MAXSETS 64
 #define MAXARGS 32
 static char *sets[MAXSETS][MAXARGS + 1];
-static int nargs[MAXSETS], usestdin[MAXSETS], nsets;
-static char dir[64], inpath[96], outpath[96], stdoutpath[96], stderrpath[96];
+#define MAXPARTS 3
+static int nargs[MAXSETS], usestdin[MAXSETS], nparts[MAXSETS], nsets;
+static char dir[64], inpath[MAXPARTS][96], outpath[96], stdoutpath[96], stderrpath[96];
 
 /* exit() inside the tool */
 static jmp_buf back;
@@ -238,7 +244,11 @@ subst(const char *w)
 	if (strcmp(w, "@OUT@") == 0)
 		return strdup(outpath);
 	if (strcmp(w, "@IN@") == 0)
-		return strdup(inpath);
+		return strdup(inpath[0]);
+	if (strcmp(w, "@IN2@") == 0)
+		return strdup(inpath[1]);
+	if (strcmp(w, "@IN3@") == 0)
+		return strdup(inpath[2]);
 	return strdup(w);
 }
 
@@ -246,11 +256,42 @@ subst(const char *w)
 static void
 cleanup(void)
 {
-	unlink(inpath);
+	int i;
+
+	for (i = 0; i < MAXPARTS; i++)
+		unlink(inpath[i]);
 	unlink(outpath);
 	unlink(stdoutpath);
 	unlink(stderrpath);
 	rmdir(dir);
+}
+
+/*
+ * The input files of a set of n parts: the bytes up to a line "%%" into
+ * the first, up to the next into the second...; the last takes the rest.
+ */
+static int
+write_parts(const unsigned char *p, size_t size, int n)
+{
+	const unsigned char *end = p + size, *q;
+	FILE *f;
+	int i;
+	size_t len;
+
+	for (i = 0; i < n; i++) {
+		q = end;
+		if (i < n - 1)
+			for (q = p; q < end; q++)
+				if ((q == p || q[-1] == '\n') && end - q >= 3 &&
+				    memcmp(q, "%%\n", 3) == 0)
+					break;
+		len = (size_t)(q - p);
+		if ((f = fopen(inpath[i], "w")) == NULL || fwrite(p, 1, len, f) != len ||
+		    fclose(f) != 0)
+			return -1;
+		p = q < end ? q + 3 : end;
+	}
+	return 0;
 }
 
 int
@@ -269,7 +310,9 @@ LLVMFuzzerInitialize(int *argc, char ***argv)
 		abort();
 	}
 	atexit(cleanup);
-	snprintf(inpath, sizeof inpath, "%s/in.dm", dir);
+	snprintf(inpath[0], sizeof inpath[0], "%s/in.dm", dir);
+	snprintf(inpath[1], sizeof inpath[1], "%s/in2", dir);
+	snprintf(inpath[2], sizeof inpath[2], "%s/in3", dir);
 	snprintf(outpath, sizeof outpath, "%s/out", dir);
 	if ((f = fopen(ARGS, "r")) == NULL) {
 		perror(ARGS);
@@ -282,9 +325,14 @@ LLVMFuzzerInitialize(int *argc, char ***argv)
 		sets[nsets][0] = strdup(TOOL);
 		nargs[nsets] = 1;
 		usestdin[nsets] = 1;
+		nparts[nsets] = 1;
 		for (w = strtok(line, " \t"); w && nargs[nsets] < MAXARGS; w = strtok(NULL, " \t")) {
 			if (strcmp(w, "@IN@") == 0)
 				usestdin[nsets] = 0;
+			if (strcmp(w, "@IN2@") == 0 && nparts[nsets] < 2)
+				nparts[nsets] = 2;
+			if (strcmp(w, "@IN3@") == 0)
+				nparts[nsets] = 3;
 			sets[nsets][nargs[nsets]++] = subst(w);
 		}
 		nsets++;
@@ -316,11 +364,10 @@ LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
 	if (size == 0)
 		return 0;
 	set = data[0] % nsets;
-	/* a failure here is the driver's, not the tool's: say so */
-	if ((f = fopen(inpath, "w")) == NULL ||
-	    fwrite(data + 1, 1, size - 1, f) != size - 1 || fclose(f) != 0 ||
-	    (usestdin[set] && freopen(inpath, "r", stdin) == NULL)) {
-		perror("fuzz_tool: writing the input file");
+	if (write_parts(data + 1, size - 1, nparts[set]) < 0 ||
+	    (usestdin[set] && freopen(inpath[0], "r", stdin) == NULL)) {
+		/* the driver's failure, not the tool's: say so */
+		perror("fuzz_tool: writing the input files");
 		abort();
 	}
 	/* getopt permutes argv and tools may write into arguments: fresh copies */
