@@ -90,13 +90,13 @@ cli_badarg(const char *usage, int opt, const char *arg, const char *what, ...)
 	exit(EXIT_USAGE);
 }
 
-void
-cli_help(const char *usage)
+/* Exit 0 once what was printed is out, or 1 with the write error. */
+static void
+done_printing(void)
 {
 	struct dm_err e;
 	int saved;
 
-	printf("usage: %s\n", usage);
 	if (fflush(stdout) == 0 && !ferror(stdout))
 		exit(0);
 	/* said as out_close says every other write error */
@@ -105,19 +105,19 @@ cli_help(const char *usage)
 	cli_fail(&e);
 }
 
+void
+cli_help(const char *usage)
+{
+	printf("usage: %s\n", usage);
+	done_printing();
+}
+
 /* --version: the tool's and the format's, on standard output; exit 0. */
 static void
 version(void)
 {
-	struct dm_err e;
-	int saved;
-
 	printf("%s %s (dm(5) format %d)\n", prog, DM_VERSION, DM_FORMAT);
-	if (fflush(stdout) == 0 && !ferror(stdout))
-		exit(0);
-	saved = errno;
-	dm_errc(&e, DM_ESYSTEM, "<stdout>", 0, "write error: %s", strerror(saved));
-	cli_fail(&e);
+	done_printing();
 }
 
 /*

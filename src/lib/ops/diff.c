@@ -252,6 +252,18 @@ far_start(struct diff_far *far, const double *a, const double *b)
 	memcpy(far->b, b, sizeof far->b);
 }
 
+/* The refinement of the candidates, once every sample was taken; 0, or -1 out of memory. */
+static int
+finish(struct pair *pr, struct diff_far *far, const char *file, long line, struct dm_err *e)
+{
+	if (!pr->nomem)
+		refine(pr, far);
+	free(pr->cand);
+	if (pr->nomem)
+		return dm_errc(e, DM_ENOMEM, file, line, "out of memory");
+	return 0;
+}
+
 int
 diff_curves(const struct dm_curve *a, const struct dm_curve *b, int per,
     double lim, struct diff_far *far, struct dm_err *e)
@@ -271,12 +283,7 @@ diff_curves(const struct dm_curve *a, const struct dm_curve *b, int per,
 		curve_way(&pr, k, B, nb, far);
 	}
 	free(B);
-	if (!pr.nomem)
-		refine(&pr, far);
-	free(pr.cand);
-	if (pr.nomem)
-		return dm_errc(e, DM_ENOMEM, a->file, a->line, "out of memory");
-	return 0;
+	return finish(&pr, far, a->file, a->line, e);
 }
 
 int
@@ -306,12 +313,7 @@ diff_surfaces(const struct dm_surface *a, const struct dm_surface *b, int per,
 		    Bv, breaks(x->V, x->nv, x->q, y->V, y->nv, y->q, Bv), far);
 	}
 	free(Bu);
-	if (!pr.nomem)
-		refine(&pr, far);
-	free(pr.cand);
-	if (pr.nomem)
-		return dm_errc(e, DM_ENOMEM, a->file, a->line, "out of memory");
-	return 0;
+	return finish(&pr, far, a->file, a->line, e);
 }
 
 double
