@@ -217,7 +217,8 @@ refine(struct pair *pr, struct diff_far *far)
 	double P[3], py[2], d;
 	size_t k;
 
-	qsort(pr->cand, pr->ncand, sizeof *pr->cand, candcmp);
+	if (pr->ncand > 1)	/* qsort of no array (NULL) is undefined */
+		qsort(pr->cand, pr->ncand, sizeof *pr->cand, candcmp);
 	for (k = 0; k < pr->ncand; k++) {
 		struct cand *c = &pr->cand[k];
 		int onb = c->onb;
