@@ -6,11 +6,13 @@
  * curve_point_at and curve_points_at (a block of points) on it, against
  * A2.2 and A4.1's loops with a binary search for the span; A2.3 unrolled
  * for degrees 2 and 3 and A3.2 and A4.2 for the cubic, against their
- * loops; binomial's table, against its product loop.  Random curves of
+ * loops; binomial's table, against its product loop; points_limits by
+ * comparisons, against fmax and fmin.  Random curves of
  * degrees 1 to 5, rational or not, with multiple knots, at parameters in
  * order, out of order, at the knots and beside them, and outside the
  * domain.
  */
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -366,6 +368,45 @@ surfaces(void)
 	return bad;
 }
 
+/* points_limits as it was written, with fmax and fmin. */
+static int
+ref_limits(const double *P, size_t n, double lim, double *maxp, double *maxw, double *minw)
+{
+	size_t i;
+	int k;
+
+	*maxp = *maxw = 0;
+	*minw = INFINITY;
+	for (i = 0; i < n; i++, P += 4) {
+		for (k = 0; k < 3; k++)
+			*maxp = fmax(*maxp, fabs(P[k]));
+		*maxw = fmax(*maxw, P[3]);
+		*minw = fmin(*minw, P[3]);
+	}
+	return *maxp <= lim && *maxw <= lim && *minw >= 1024 * DBL_MIN ? 0 : -1;
+}
+
+/* points_limits against it: zeros of both signs, nan, inf, huge and tiny. */
+static int
+limits(void)
+{
+	static const double odd[] = { 0.0, -0.0, NAN, INFINITY, -INFINITY, 1e308, 1e-310, 2.5 };
+	double P[4 * 16], a[3], b[3];
+	int trial, i, bad = 0, ra, rb;
+
+	for (trial = 0; trial < 5000; trial++) {
+		int n = rnd_int(1, 16);
+		for (i = 0; i < 4 * n; i++)
+			P[i] = rnd() < 0.3 ? odd[rnd_int(0, 7)] : rnd_in(-10, 10);
+		ra = points_limits(P, (size_t)n, 1e300, &a[0], &a[1], &a[2]);
+		rb = ref_limits(P, (size_t)n, 1e300, &b[0], &b[1], &b[2]);
+		/* equal as numbers: fmin and fmax may give either zero of a tie */
+		if ((ra != rb || a[0] != b[0] || a[1] != b[1] || a[2] != b[2]) && !bad++)
+			diag("n %d: %d %g %g %g vs %d %g %g %g", n, ra, a[0], a[1], a[2], rb, b[0], b[1], b[2]);
+	}
+	return bad;
+}
+
 int
 main(void)
 {
@@ -446,6 +487,7 @@ main(void)
 	    "bit for bit, every degree to 5 and order to p + 1");
 	ok(surfaces() == 0, "surface_point and surface_derivs (and _at), unrolled for degrees 3 x 3, "
 	    "3 x 2 and 2 x 3, = A3.5, A4.3, A3.6 and A4.4's loops, bit for bit, orders 0 to 3");
+	ok(limits() == 0, "points_limits without fmax and fmin calls = with them (a zero's sign aside)");
 	/* binomial's table against the loop it replaced, and past its end */
 	badf = 0;
 	for (n = 0; n <= DM_MAXDEG + 6; n++)

@@ -281,17 +281,27 @@ int
 points_limits(const double *P, size_t n, double lim, double *maxp, double *maxw,
     double *minw)
 {
+	double mp = 0, mw = 0, lw = INFINITY, a;
 	size_t i;
 	int k;
 
-	*maxp = *maxw = 0;
-	*minw = INFINITY;
+	/*
+	 * fmax and fmin by comparisons, no calls: a nan is passed over the
+	 * same; of two zeros the first is kept (fmin may give either), which
+	 * only a zero weight has, refused below whatever its sign.
+	 */
 	for (i = 0; i < n; i++, P += 4) {
 		for (k = 0; k < 3; k++)
-			*maxp = fmax(*maxp, fabs(P[k]));
-		*maxw = fmax(*maxw, P[3]);
-		*minw = fmin(*minw, P[3]);
+			if ((a = fabs(P[k])) > mp)
+				mp = a;
+		if (P[3] > mw)
+			mw = P[3];
+		if (P[3] < lw)
+			lw = P[3];
 	}
+	*maxp = mp;
+	*maxw = mw;
+	*minw = lw;
 	return *maxp <= lim && *maxw <= lim && *minw >= 1024 * DBL_MIN ? 0 : -1;
 }
 
