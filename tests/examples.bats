@@ -82,7 +82,8 @@ run_page() {
 			continue
 		fi
 		if [ -n "$cmd" ]; then
-			got=$(PATH="$BIN:$PATH" sh -c "$cmd" 2>&1; echo x)
+			# as a user's shell runs it: not under the make running the tests
+			got=$(PATH="$BIN:$PATH" env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL sh -c "$cmd" 2>&1; echo x)
 			got=${got%x}
 			n=$((n + 1))
 			if [ "$got" != "$want" ]; then
